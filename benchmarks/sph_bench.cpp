@@ -1,0 +1,116 @@
+// sph_bench: times the water step on the benchmark dam break (1 m x 2 m column in a 4 m x 3 m
+// tank), I/O off, neighbour search and sorting included.
+//   sph_bench [--dp DX] [--threads N] [--steps S] [--h-over-dx R] [--kernel NAME] [--json]
+// particle_steps_per_second counts particles x force evaluations per second: the symplectic
+// scheme evaluates the rates twice per step, and each evaluation counts (docs/performance.md).
+#include <sph/io/text_output.hpp>
+#include <sph/kernels/kernels.hpp>
+#include <sph/scene/simulation.hpp>
+
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+#include <omp.h>
+
+#include <chrono>
+
+namespace {
+
+std::string scene_text(double dp, double h_over_dx, const std::string& kernel) {
+  return fmt::format(R"(
+title = "benchmark dam break: 1 m x 2 m water column in a 4 m x 3 m tank"
+[domain]
+min = [-0.1, -0.1]
+max = [4.1, 3.1]
+[time]
+end = 100.0
+[discretisation]
+dx = {}
+h_over_dx = {}
+kernel = "{}"
+[numerics]
+density_diffusion = "fourtakas"
+delta = 0.1
+[phases.water]
+rho0 = 1000.0
+c0 = 45.0
+dynamic_viscosity = 1.0e-3
+[[blocks]]
+phase = "water"
+min = [0.0, 0.0]
+max = [1.0, 2.0]
+[[walls]]
+shape = "tank"
+min = [0.0, 0.0]
+max = [4.0, 3.0]
+open_top = true
+)", dp, h_over_dx, kernel);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"libsph benchmark: the water step on a 2D dam break"};
+  double dp = 0.01, h_over_dx = 1.3;
+  int threads = 0, steps = 100, warmup = 5;
+  std::string kernel = "wendland_c2";
+  bool json = false;
+  app.add_option("--dp", dp, "particle spacing [m]")->check(CLI::Range(1e-4, 0.1));
+  app.add_option("--threads", threads, "OpenMP threads (default: all)")->check(CLI::Range(1, 1024));
+  app.add_option("--steps", steps, "timed steps")->check(CLI::Range(1, 1000000));
+  app.add_option("--warmup", warmup, "untimed steps first")->check(CLI::Range(0, 10000));
+  app.add_option("--h-over-dx", h_over_dx, "h / dp")->check(CLI::Range(0.9, 3.0));
+  app.add_option("--kernel", kernel, "wendland_c2 | cubic_spline");
+  app.add_flag("--json", json, "print one JSON object");
+  CLI11_PARSE(app, argc, argv);
+  if (threads > 0) omp_set_num_threads(threads);
+
+  const auto cfg = sph::parse_scene_config(scene_text(dp, h_over_dx, kernel), "sph_bench scene");
+  return sph::with_kernel<2>(cfg.discretisation.kernel, cfg.h(), [&](const auto& W) {
+    using K = std::decay_t<decltype(W)>;
+    sph::Simulation<2, K> sim(cfg, W);
+    for (int k = 0; k < warmup; ++k) sim.step(cfg.time.end);
+    const auto before = sim.pass_times();
+    const double t_sim0 = sim.time();
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int k = 0; k < steps; ++k) sim.step(cfg.time.end);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const auto& after = sim.pass_times();
+    const long n = sim.particles().size();
+    const long pairs = sim.count_pairs();  // ordered pairs i != j within the support
+    const double evals = 2.0 * steps;      // force evaluations
+    const double pss = n * evals / wall;
+    const double ips = static_cast<double>(pairs) * evals / wall;
+    const double per = 1e3 / steps;  // ms per step
+    if (json) {
+      sph::io::JsonObject o;
+      o.set("benchmark", "dam_break_water").set("dp_m", dp).set("h_over_dx", h_over_dx);
+      o.set("kernel", kernel).set("threads", omp_get_max_threads());
+      o.set("particles", n).set("steps", static_cast<long>(steps));
+      o.set("force_evaluations_per_step", 2).set("simulated_time_s", sim.time() - t_sim0);
+      o.set("wall_time_s", wall).set("particle_steps_per_second", pss);
+      o.set("pair_interactions_per_second", ips);
+      o.set("interactions_per_particle", static_cast<double>(pairs) / n);
+      o.set("ms_per_step_sort", (after.sort - before.sort) * per);
+      o.set("ms_per_step_eos_walls", (after.boundary - before.boundary) * per);
+      o.set("ms_per_step_stress", (after.stress - before.stress) * per);
+      o.set("ms_per_step_continuity_momentum", (after.rates - before.rates) * per);
+      o.set("ms_per_step_integrate", (after.integrate - before.integrate) * per);
+      fmt::print("{}\n", o.str());
+    } else {
+      fmt::print("dam break benchmark: dp = {} m, h = {} dp, kernel {}, {} threads\n", dp, h_over_dx,
+                 kernel, omp_get_max_threads());
+      fmt::print("  particles               {}\n", n);
+      fmt::print("  steps                   {} (2 force evaluations each), {:.4f} s simulated\n", steps,
+                 sim.time() - t_sim0);
+      fmt::print("  wall time               {:.3f} s\n", wall);
+      fmt::print("  particle-steps/s        {:.3e}  (particles x force evaluations / s)\n", pss);
+      fmt::print("  pair interactions/s     {:.3e}  ({:.1f} neighbours per particle)\n", ips,
+                 static_cast<double>(pairs) / n);
+      fmt::print("  per step [ms]: sort {:.3f}  eos+walls {:.3f}  stress {:.3f}  continuity+momentum {:.3f}  integrate {:.3f}\n",
+                 (after.sort - before.sort) * per, (after.boundary - before.boundary) * per,
+                 (after.stress - before.stress) * per, (after.rates - before.rates) * per,
+                 (after.integrate - before.integrate) * per);
+    }
+    return 0;
+  });
+}

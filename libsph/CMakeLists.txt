@@ -1,0 +1,42 @@
+# libsph: header templates for the hot paths; a shared library for config (toml++), I/O (HDF5)
+# and the run driver, so that those dependencies stay private.
+add_library(sph SHARED
+  src/scene/config.cpp
+  src/scene/builder.cpp
+  src/scene/run.cpp
+  src/io/hdf5_snapshot.cpp
+  src/io/xdmf.cpp
+  src/io/text_output.cpp
+)
+add_library(sph::sph ALIAS sph)
+target_include_directories(sph PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_compile_features(sph PUBLIC cxx_std_20)
+target_link_libraries(sph
+  PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
+  PRIVATE tomlplusplus::tomlplusplus fmt::fmt hdf5::hdf5)
+target_compile_definitions(sph PRIVATE SPH_VERSION="${PROJECT_VERSION}" SPH_GIT_HASH="${SPH_GIT_HASH}")
+target_compile_options(sph PRIVATE -Wall -Wextra)
+if(SPH_NATIVE)
+  target_compile_options(sph PUBLIC -march=native)
+endif()
+set_target_properties(sph PROPERTIES EXPORT_NAME sph POSITION_INDEPENDENT_CODE ON)
+
+# Installed CMake package: find_package(libsph) then target_link_libraries(x sph::sph).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS sph EXPORT libsphTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/sph DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT libsphTargets NAMESPACE sph:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/libsph)
+configure_package_config_file(libsphConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/libsphConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/libsph)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/libsphConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/libsphConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/libsphConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/libsph)

@@ -1,0 +1,43 @@
+#pragma once
+/// Wall (dummy) particle state of Adami, Hu & Adams (2012), J. Comput. Phys. 231:7057, eqs. 22-28:
+/// p_w = (sum_f p_f W_wf + (g - a_w) . sum_f rho_f x_wf W_wf) / sum_f W_wf   (x_wf = x_w - x_f),
+/// rho_w from p_w by the wall's equation of state, and the no-slip ghost velocity
+/// v_ghost = 2 v_w - sum_f v_f W_wf / sum_f W_wf used by the viscous terms only.
+/// Walls move at their prescribed velocity (a_w = 0). Negative wall pressures are clipped at 0 so
+/// that fluid leaving a wall is not sucked back (documented in docs/theory.md).
+#include <sph/core/model.hpp>
+#include <sph/neighbors/cell_grid.hpp>
+
+namespace sph {
+
+template <int D, class K>
+void dummy_wall_state(const CellGrid<D>& grid, Particles<D>& p, const K& W, const Model<D>& model) {
+  const Index n = p.size();
+  #pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    if (p.is_fluid(i)) continue;
+    Real sw = 0, spw = 0;
+    Vec<D> srx = Vec<D>::Zero(), svw = Vec<D>::Zero();
+    grid.for_each_neighbor(p.x, i, [&](Index j, const Vec<D>& xij, Real r) {
+      if (!p.is_fluid(j)) return;
+      const Real w = W.w(r);
+      sw += w;
+      spw += p.p[j] * w;
+      srx += (p.rho[j] * w) * xij;
+      svw += w * p.v[j];
+    });
+    const Tait& eos = model.eos[p.phase[i]];
+    if (sw > 0) {
+      const Real pw = std::max(Real(0), (spw + model.gravity.dot(srx)) / sw);
+      p.p[i] = pw;
+      p.rho[i] = eos.density(pw);
+      p.vw[i] = 2 * p.v[i] - svw / sw;
+    } else {
+      p.p[i] = 0;
+      p.rho[i] = eos.rho0;
+      p.vw[i] = p.v[i];
+    }
+  }
+}
+
+}  // namespace sph

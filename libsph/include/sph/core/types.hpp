@@ -1,0 +1,19 @@
+#pragma once
+/// Basic scalar, index and vector types of libsph. SI units throughout (m, s, kg, Pa).
+#include <Eigen/Core>
+#include <cstdint>
+
+namespace sph {
+
+using Real = double;           ///< all physics in double precision
+using Index = std::int32_t;    ///< particle index (2^31 particles is far beyond a shared-memory run)
+template <int D>
+using Vec = Eigen::Matrix<Real, D, 1>;  ///< a point or vector in D dimensions [m, m/s, ...]
+template <int D>
+using Mat = Eigen::Matrix<Real, D, D>;  ///< a D x D tensor (strain rate [1/s], stress [Pa])
+using Vec2 = Vec<2>;
+
+/// What a particle is: a fluid particle that moves, or a wall particle that does not.
+enum class Kind : std::int32_t { fluid = 0, wall = 1 };
+
+}  // namespace sph

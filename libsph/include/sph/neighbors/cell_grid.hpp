@@ -1,0 +1,171 @@
+#pragma once
+/// Uniform cell grid with cells at least one kernel support wide. update() bins the particles,
+/// re-orders them (every registered field, through the FieldRegistry) along the Morton curve of
+/// their cells with a stable counting sort, and records each cell's contiguous particle range.
+/// for_each_neighbor is the only way physics sees neighbours. Optional periodicity in x.
+#include <sph/core/types.hpp>
+#include <sph/neighbors/morton.hpp>
+#include <sph/particles/particles.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+#include <vector>
+
+namespace sph {
+
+template <int D>
+class CellGrid {
+ public:
+  /// Cells of one support radius (3^D stencil) cover [lo, hi]; particles outside are binned into
+  /// the edge cells (still correct, slower).
+  CellGrid(const Vec<D>& lo, const Vec<D>& hi, Real support, bool periodic_x = false)
+      : lo_(lo), support_(support), support2_(support * support), periodic_(periodic_x) {
+    if (!(support > 0)) throw std::invalid_argument("CellGrid: support radius must be > 0");
+    Index total = 1;
+    for (int d = 0; d < D; ++d) {
+      const Real len = hi[d] - lo[d];
+      if (!(len > 0)) throw std::invalid_argument("CellGrid: empty box");
+      // A periodic direction must be tiled exactly: cells a little wider than the support.
+      const bool wraps = d == 0 && periodic_;
+      n_[d] = std::max(1, static_cast<int>(wraps ? std::floor(len / support) : std::ceil(len / support)));
+      cs_[d] = (d == 0 && periodic_) ? len / n_[d] : support;
+      inv_cs_[d] = 1 / cs_[d];
+      total *= n_[d];
+    }
+    if (periodic_ && n_[0] < 3)
+      throw std::invalid_argument("CellGrid: a periodic direction needs at least 3 cells");
+    period_ = hi[0] - lo[0];
+    // Rank of every cell along the Morton curve.
+    std::vector<std::uint64_t> key(total);
+    for (Index c = 0; c < total; ++c) key[c] = morton_key<D>(coords(c));
+    std::vector<Index> by_key(total);
+    std::iota(by_key.begin(), by_key.end(), 0);
+    std::sort(by_key.begin(), by_key.end(), [&](Index a, Index b) { return key[a] < key[b]; });
+    rank_.resize(total);
+    for (Index r = 0; r < total; ++r) rank_[by_key[r]] = r;
+    start_.assign(total + 1, 0);
+  }
+
+  /// Bins, Morton-sorts (permuting every registered field of p) and builds the cell ranges.
+  void update(Particles<D>& p) {
+    const Index n = p.size();
+    cell_.resize(n);
+    key_.resize(n);
+    #pragma omp parallel for schedule(static)
+    for (Index i = 0; i < n; ++i) {
+      cell_[i] = cell_of(p.x[i]);
+      key_[i] = rank_[cell_[i]];
+    }
+    // Stable counting sort by Morton rank: deterministic, independent of the thread count.
+    std::fill(start_.begin(), start_.end(), 0);
+    for (Index i = 0; i < n; ++i) ++start_[key_[i] + 1];
+    for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
+    order_.resize(n);
+    fill_.assign(start_.begin(), start_.end() - 1);
+    for (Index i = 0; i < n; ++i) order_[fill_[key_[i]]++] = i;
+    p.permute(order_);
+    sorted_cell_.resize(n);
+    #pragma omp parallel for schedule(static)
+    for (Index k = 0; k < n; ++k) sorted_cell_[k] = cell_[order_[k]];
+    cell_.swap(sorted_cell_);
+  }
+
+  /// Calls f(j, x_ij, r) for every j != i with r = |x_i - x_j| < support (x_ij = x_i - x_j,
+  /// minimum image across a periodic x boundary). Neighbour order is deterministic.
+  template <class F>
+  void for_each_neighbor(const std::vector<Vec<D>>& x, Index i, F&& f) const {
+    const auto c = coords(cell_[i]);
+    const Vec<D> xi = x[i];
+    if constexpr (D == 2) {
+      for (int dy = -1; dy <= 1; ++dy) {
+        const int cy = c[1] + dy;
+        if (cy < 0 || cy >= n_[1]) continue;
+        for (int dx = -1; dx <= 1; ++dx) {
+          int cx = c[0] + dx;
+          Real shift = 0;
+          if (!wrap(cx, shift)) continue;
+          visit_cell(x, i, xi, shift, cx + n_[0] * cy, f);
+        }
+      }
+    } else {
+      for (int dz = -1; dz <= 1; ++dz) {
+        const int cz = c[2] + dz;
+        if (cz < 0 || cz >= n_[2]) continue;
+        for (int dy = -1; dy <= 1; ++dy) {
+          const int cy = c[1] + dy;
+          if (cy < 0 || cy >= n_[1]) continue;
+          for (int dx = -1; dx <= 1; ++dx) {
+            int cx = c[0] + dx;
+            Real shift = 0;
+            if (!wrap(cx, shift)) continue;
+            visit_cell(x, i, xi, shift, cx + n_[0] * (cy + n_[1] * cz), f);
+          }
+        }
+      }
+    }
+  }
+
+  Index cell_count() const noexcept { return static_cast<Index>(rank_.size()); }
+  Real cell_size(int d) const noexcept { return cs_[d]; }
+  Real support() const noexcept { return support_; }
+  bool periodic_x() const noexcept { return periodic_; }
+  Real period_x() const noexcept { return period_; }
+  /// Linear index of the cell particle i was binned into at the last update().
+  Index cell_of_particle(Index i) const noexcept { return cell_[i]; }
+
+ private:
+  static_assert(D == 2 || D == 3, "CellGrid supports 2D and 3D");
+
+  std::array<int, D> coords(Index c) const noexcept {
+    std::array<int, D> a{};
+    for (int d = 0; d < D; ++d) { a[d] = c % n_[d]; c /= n_[d]; }
+    return a;
+  }
+  Index cell_of(const Vec<D>& x) const noexcept {
+    Index c = 0, stride = 1;
+    for (int d = 0; d < D; ++d) {
+      Real s = (x[d] - lo_[d]) * inv_cs_[d];
+      if (!(s == s)) s = 0;  // NaN positions go to cell 0 (the run's checks report them)
+      const int k = std::clamp(static_cast<int>(std::floor(std::clamp(s, Real(-1), Real(n_[d])))), 0,
+                               n_[d] - 1);
+      c += k * stride;
+      stride *= n_[d];
+    }
+    return c;
+  }
+  /// Maps a neighbour cell column into range; false if it lies outside a non-periodic grid.
+  bool wrap(int& cx, Real& shift) const noexcept {
+    if (cx >= 0 && cx < n_[0]) return true;
+    if (!periodic_) return false;
+    // The image of j is x_j - shift: one period to the left (cx < 0) or right (cx >= n).
+    if (cx < 0) { cx += n_[0]; shift = period_; }
+    else { cx -= n_[0]; shift = -period_; }
+    return true;
+  }
+  template <class F>
+  void visit_cell(const std::vector<Vec<D>>& x, Index i, const Vec<D>& xi, Real shift, Index cell,
+                  F& f) const {
+    const Index r = rank_[cell];
+    const Index end = start_[r + 1];
+    for (Index j = start_[r]; j < end; ++j) {
+      Vec<D> xij = xi - x[j];
+      xij[0] += shift;  // x_i - (x_j - shift)
+      const Real r2 = xij.squaredNorm();
+      if (r2 < support2_ && j != i) f(j, xij, std::sqrt(r2));
+    }
+  }
+
+  Vec<D> lo_;
+  std::array<int, D> n_{};
+  std::array<Real, D> cs_{}, inv_cs_{};
+  Real support_, support2_, period_ = 0;
+  bool periodic_;
+  std::vector<Index> rank_;    // linear cell -> Morton rank
+  std::vector<Index> start_;   // Morton rank -> first particle; size cells + 1
+  std::vector<Index> cell_, key_, order_, fill_, sorted_cell_;
+};
+
+}  // namespace sph

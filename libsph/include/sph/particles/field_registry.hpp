@@ -1,0 +1,97 @@
+#pragma once
+/// The one place that knows every particle field: sorting permutes, removal compacts and output
+/// writes each registered field, so no module ever re-orders its own arrays.
+/// Names are for output and restart only; physics code uses the typed members of Particles.
+#include <sph/core/types.hpp>
+#include <sph/io/fields.hpp>
+
+#include <algorithm>
+#include <functional>
+#include <memory>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+namespace sph {
+
+/// Persistent fields carry state from step to step and are permuted on sort; scratch fields are
+/// recomputed before use (rates, saved stage state) and are only resized.
+enum class FieldRole { persistent, scratch };
+
+class FieldRegistry {
+ public:
+  template <class T>
+  void add(std::string name, std::vector<T>& field, FieldRole role, bool output) {
+    Entry e;
+    e.name = std::move(name);
+    e.role = role;
+    e.output = output;
+    auto buffer = std::make_shared<std::vector<T>>();  // reused: no allocation per sort
+    e.permute = [&field, buffer](const std::vector<Index>& order) {
+      buffer->resize(order.size());
+      const Index n = static_cast<Index>(order.size());
+      #pragma omp parallel for schedule(static)
+      for (Index k = 0; k < n; ++k) (*buffer)[k] = field[order[k]];
+      field.swap(*buffer);
+    };
+    e.resize = [&field](Index n) { field.resize(n); };
+    e.view = [&field, nm = e.name]() { return view_of(nm, field); };
+    entries_.push_back(std::move(e));
+  }
+
+  /// new[k] = old[order[k]] for every persistent field; scratch fields keep their size.
+  void permute(const std::vector<Index>& order) {
+    for (auto& e : entries_)
+      if (e.role == FieldRole::persistent) e.permute(order);
+  }
+  void resize(Index n) {
+    for (auto& e : entries_) e.resize(n);
+  }
+  /// The fields written to snapshots, as typed views.
+  std::vector<io::FieldView> output_views() const {
+    std::vector<io::FieldView> v;
+    for (const auto& e : entries_)
+      if (e.output) v.push_back(e.view());
+    return v;
+  }
+  std::vector<std::string> names() const {
+    std::vector<std::string> n;
+    for (const auto& e : entries_) n.push_back(e.name);
+    return n;
+  }
+  bool has(const std::string& name) const {
+    return std::any_of(entries_.begin(), entries_.end(), [&](const Entry& e) { return e.name == name; });
+  }
+
+ private:
+  struct Entry {
+    std::string name;
+    FieldRole role;
+    bool output;
+    std::function<void(const std::vector<Index>&)> permute;
+    std::function<void(Index)> resize;
+    std::function<io::FieldView()> view;
+  };
+
+  template <class T>
+  static io::FieldView view_of(const std::string& name, const std::vector<T>& f) {
+    io::FieldView v;
+    v.name = name;
+    v.data = f.data();
+    if constexpr (std::is_same_v<T, Real>) {
+      v.type = io::DType::f64;
+      v.components = 1;
+    } else if constexpr (std::is_same_v<T, std::int32_t> || std::is_same_v<T, Kind>) {
+      v.type = io::DType::i32;
+      v.components = 1;
+    } else {  // fixed-size Eigen vectors/matrices of Real, stored contiguously
+      static_assert(std::is_same_v<typename T::Scalar, Real>);
+      v.type = io::DType::f64;
+      v.components = static_cast<int>(T::SizeAtCompileTime);
+    }
+    return v;
+  }
+  std::vector<Entry> entries_;
+};
+
+}  // namespace sph

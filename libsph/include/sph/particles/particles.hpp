@@ -1,0 +1,106 @@
+#pragma once
+/// Structure-of-arrays particle storage. Every field is a contiguous std::vector registered once
+/// in a FieldRegistry; optional fields are registered (and sized) only when a scene enables them.
+#include <sph/particles/field_registry.hpp>
+
+#include <cstdint>
+#include <numeric>
+#include <vector>
+
+namespace sph {
+
+template <int D>
+class Particles {
+ public:
+  // Persistent state (written to snapshots).
+  std::vector<Vec<D>> x;             ///< position [m]
+  std::vector<Vec<D>> v;             ///< velocity [m/s]
+  std::vector<Real> rho;             ///< density [kg/m^3]
+  std::vector<Real> p;               ///< pressure [Pa]
+  std::vector<Real> m;               ///< mass [kg] (per metre of width in 2D)
+  std::vector<std::int32_t> phase;   ///< index into the scene's phases (walls: their reference phase)
+  std::vector<Kind> kind;            ///< fluid or wall
+  std::vector<std::int32_t> group;   ///< which scene object (block, wall, gate) created it
+
+  // Rates and saved stage state (scratch).
+  std::vector<Vec<D>> a;             ///< acceleration dv/dt [m/s^2]
+  std::vector<Real> drho;            ///< drho/dt [kg/m^3/s]
+  std::vector<Vec<D>> x0, v0;        ///< state at the start of the step
+  std::vector<Real> rho0;
+
+  // Optional fields: empty unless enabled.
+  std::vector<Mat<D>> tau;           ///< viscous (deviatoric) stress [Pa]  (strain-rate viscosity)
+  std::vector<Vec<D>> vw;            ///< wall ghost velocity for no-slip [m/s] (dummy-particle walls)
+
+  Particles() {
+    reg_.add("x", x, FieldRole::persistent, true);
+    reg_.add("v", v, FieldRole::persistent, true);
+    reg_.add("rho", rho, FieldRole::persistent, true);
+    reg_.add("p", p, FieldRole::persistent, true);
+    reg_.add("m", m, FieldRole::persistent, true);
+    reg_.add("phase", phase, FieldRole::persistent, true);
+    reg_.add("kind", kind, FieldRole::persistent, true);
+    reg_.add("group", group, FieldRole::persistent, true);
+    reg_.add("a", a, FieldRole::scratch, false);
+    reg_.add("drho", drho, FieldRole::scratch, false);
+    reg_.add("x0", x0, FieldRole::scratch, false);
+    reg_.add("v0", v0, FieldRole::scratch, false);
+    reg_.add("rho0", rho0, FieldRole::scratch, false);
+  }
+  Particles(const Particles&) = delete;  // the registry holds references to the members
+  Particles& operator=(const Particles&) = delete;
+
+  void enable_stress() { enable(tau, "tau", tau_on_); }
+  void enable_wall_velocity() { enable(vw, "vw", vw_on_); }
+  bool has_stress() const noexcept { return tau_on_; }
+  bool has_wall_velocity() const noexcept { return vw_on_; }
+
+  Index size() const noexcept { return static_cast<Index>(x.size()); }
+  bool is_fluid(Index i) const noexcept { return kind[i] == Kind::fluid; }
+
+  /// Appends one particle; rates and optional fields are zero.
+  void push_back(const Vec<D>& xi, const Vec<D>& vi, Real rhoi, Real mi, std::int32_t ph, Kind k,
+                 std::int32_t grp) {
+    x.push_back(xi); v.push_back(vi); rho.push_back(rhoi); p.push_back(0); m.push_back(mi);
+    phase.push_back(ph); kind.push_back(k); group.push_back(grp);
+    resize_scratch();
+  }
+
+  /// new[k] = old[order[k]] for every persistent field.
+  void permute(const std::vector<Index>& order) { reg_.permute(order); }
+
+  /// Removes the particles for which remove(i) is true, keeping the order of the others.
+  template <class Pred>
+  Index erase_if(Pred remove) {
+    std::vector<Index> keep;
+    keep.reserve(size());
+    for (Index i = 0; i < size(); ++i)
+      if (!remove(i)) keep.push_back(i);
+    const Index removed = size() - static_cast<Index>(keep.size());
+    if (removed == 0) return 0;
+    reg_.permute(keep);  // persistent fields shrink to keep.size()
+    resize_scratch();
+    return removed;
+  }
+
+  const FieldRegistry& registry() const noexcept { return reg_; }
+
+ private:
+  template <class T>
+  void enable(std::vector<T>& f, const char* name, bool& flag) {
+    if (flag) return;
+    reg_.add(name, f, FieldRole::scratch, false);
+    flag = true;
+    resize_scratch();
+  }
+  void resize_scratch() {
+    const Index n = size();
+    a.resize(n, Vec<D>::Zero()); drho.resize(n, 0); x0.resize(n); v0.resize(n); rho0.resize(n);
+    if (tau_on_) tau.resize(n, Mat<D>::Zero());
+    if (vw_on_) vw.resize(n, Vec<D>::Zero());
+  }
+  FieldRegistry reg_;
+  bool tau_on_ = false, vw_on_ = false;
+};
+
+}  // namespace sph

@@ -1,0 +1,130 @@
+#pragma once
+/// The scene file as plain data: what a TOML scene says, validated, with every default filled in.
+/// Parsing (toml++) lives in src/scene/config.cpp; physics headers never see TOML.
+/// Every key, its unit, default and allowed range is documented in docs/config.md.
+#include <sph/core/error.hpp>
+#include <sph/core/types.hpp>
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace sph {
+
+/// [domain]: the box particles live in. Periodic in x if asked (channel flows).
+struct DomainConfig {
+  Vec2 min{0, 0}, max{1, 1};  ///< [m], required, max > min
+  bool periodic_x = false;    ///< wrap particles and neighbours across x = min/max
+};
+
+/// [time]: simulated interval and output cadence.
+struct TimeConfig {
+  Real start = 0.0;            ///< [s] may be negative: settle first, remove gates at t = 0
+  Real end = 1.0;              ///< [s] > start
+  Real output_interval = 0.1;  ///< [s] > 0: time between HDF5 snapshots
+  Real timeseries_interval = 0.0;  ///< [s] >= 0: time between timeseries.csv rows (0: every step)
+  Real progress_interval = 5.0;    ///< [s of wall time] > 0: time between progress lines
+};
+
+/// [discretisation]: particle spacing and kernel.
+struct DiscretisationConfig {
+  Real dx = 0.01;                     ///< [m] initial particle spacing, > 0
+  Real h_over_dx = 1.3;               ///< [-] smoothing length h = h_over_dx * dx, in [0.9, 3]
+  std::string kernel = "wendland_c2"; ///< "wendland_c2" | "cubic_spline"
+};
+
+/// [numerics]: integrator, time-step control and stabilisation terms.
+struct NumericsConfig {
+  std::string integrator = "symplectic";        ///< "symplectic"
+  std::string time_step = "adaptive";           ///< "adaptive" | "fixed"
+  Real dt = 1e-5;                               ///< [s] the step when time_step = "fixed", > 0
+  Real cfl = 0.2;                               ///< [-] acoustic CFL number, (0, 1]
+  Real force_factor = 0.25;                     ///< [-] dt <= f sqrt(h / |a|max), (0, 1]
+  Real viscous_factor = 0.125;                  ///< [-] dt <= f h^2 / nu_max, (0, 0.5]
+  std::string density_diffusion = "fourtakas";  ///< "fourtakas" | "molteni_colagrossi" | "none"
+  Real delta = 0.1;                             ///< [-] density-diffusion coefficient, [0, 1]
+  Real artificial_viscosity = 0.0;              ///< [-] Monaghan alpha, [0, 10]; 0 = off
+  std::string viscosity_operator = "strain_rate";  ///< "strain_rate" (seed eqs 9-11) | "morris"
+  std::string boundary = "adami";               ///< "adami" (dummy particles) | "dynamic" (DBC)
+};
+
+/// [phases.NAME]: a fluid phase with its own equation of state and rheology.
+struct PhaseConfig {
+  std::string name;                  ///< the table's key, e.g. "water"
+  Real rho0 = 1000.0;                ///< [kg/m^3] reference density, (0, 1e5]
+  Real c0 = 20.0;                    ///< [m/s] numerical speed of sound, (0, 1e5]
+  Real dynamic_viscosity = 1e-3;     ///< [Pa s] mu, [0, 1e6]
+  std::string rheology = "newtonian";  ///< "newtonian"
+};
+
+/// [[blocks]]: a rectangle filled with fluid particles on a dx lattice.
+struct BlockConfig {
+  std::string phase;         ///< name of a [phases.NAME] table, required
+  Vec2 min{0, 0}, max{0, 0}; ///< [m] required, inside the domain, max > min
+  Vec2 velocity{0, 0};       ///< [m/s] initial velocity
+  bool hydrostatic = true;   ///< initial density from the hydrostatic pressure below the block top
+};
+
+/// [[walls]]: boundary particles. A "tank" is a box of `layers` particle layers around the inner
+/// extent min..max (floor and side walls, lid unless open_top); a "rectangle" is a filled region.
+struct WallConfig {
+  std::string shape = "tank";  ///< "tank" | "rectangle"
+  Vec2 min{0, 0}, max{0, 0};   ///< [m] tank: inner (fluid-side) extent; rectangle: filled region
+  int layers = 0;              ///< [-] tank wall thickness in particles, [0, 20]; 0 = cover 2h
+  bool open_top = true;        ///< tank without a lid
+  Vec2 velocity{0, 0};         ///< [m/s] prescribed wall velocity (moving lid, Couette)
+};
+
+/// [[gates]]: a filled rectangle of wall particles removed when t >= remove_time.
+struct GateConfig {
+  Vec2 min{0, 0}, max{0, 0};  ///< [m]
+  Real remove_time = 0.0;     ///< [s]
+};
+
+/// [output]: what a run writes.
+struct OutputConfig {
+  bool snapshots = true;  ///< HDF5 snapshots + XDMF index
+};
+
+/// [diagnostics]: case-specific measurements written to timeseries.csv.
+struct DiagnosticsConfig {
+  bool front = false;     ///< surge front position along +x (column front_x_m)
+  Real front_bin = 2.0;   ///< [dx] bin width of the contiguous-run front detection, [1, 10]
+};
+
+/// A whole scene, validated. `resolved_json` is the full resolved config (defaults and
+/// overrides applied) as a JSON object, for run.json.
+struct SceneConfig {
+  std::string source;  ///< the file it came from (or a name given to parse_scene_config)
+  std::string title;
+  DomainConfig domain;
+  TimeConfig time;
+  Vec2 gravity{0, -9.81};  ///< [m/s^2] [gravity] g
+  DiscretisationConfig discretisation;
+  NumericsConfig numerics;
+  std::vector<PhaseConfig> phases;  ///< in the order the file gives them; index = phase id
+  std::vector<BlockConfig> blocks;
+  std::vector<WallConfig> walls;
+  std::vector<GateConfig> gates;
+  OutputConfig output;
+  DiagnosticsConfig diagnostics;
+  std::string resolved_json;
+
+  Real h() const noexcept { return discretisation.h_over_dx * discretisation.dx; }
+  int phase_index(std::string_view name) const noexcept {
+    for (std::size_t k = 0; k < phases.size(); ++k)
+      if (phases[k].name == name) return static_cast<int>(k);
+    return -1;
+  }
+};
+
+/// Parses and validates a scene file; `overrides` are "dotted.key=value" strings (values in TOML
+/// syntax, e.g. `time.end=0.5`, `phases.water.c0=30`, `blocks[0].max=[1.0, 2.0]`) applied before
+/// validation. Throws ConfigError naming the file, line, key and allowed range on any problem.
+SceneConfig load_scene_config(const std::string& path, const std::vector<std::string>& overrides = {});
+
+/// As load_scene_config, from text in memory; `source` names it in error messages.
+SceneConfig parse_scene_config(std::string_view text, const std::string& source,
+                               const std::vector<std::string>& overrides = {});
+
+}  // namespace sph

@@ -1,0 +1,123 @@
+#pragma once
+/// A running scene: particles, cell grid, kernel and model, advanced by the symplectic scheme.
+/// The step reads like the algorithm; every pass is a free function with one job.
+#include <sph/boundary/dummy_particles.hpp>
+#include <sph/integrate/symplectic.hpp>
+#include <sph/integrate/time_step.hpp>
+#include <sph/neighbors/cell_grid.hpp>
+#include <sph/scene/builder.hpp>
+#include <sph/terms/continuity_momentum.hpp>
+#include <sph/terms/equation_of_state.hpp>
+#include <sph/terms/viscous_stress.hpp>
+
+#include <chrono>
+#include <vector>
+
+namespace sph {
+
+/// Wall-clock seconds spent in each pass, accumulated over the run.
+struct PassTimes {
+  double grid = 0, sort = 0, boundary = 0, stress = 0, rates = 0, integrate = 0;
+  double total() const noexcept { return grid + sort + boundary + stress + rates + integrate; }
+};
+
+template <int D, class K>
+class Simulation {
+ public:
+  Simulation(const SceneConfig& cfg, const K& kernel)
+      : cfg_(cfg), model_(make_model(cfg)), W_(kernel),
+        grid_(cfg.domain.min, cfg.domain.max, kernel.support(), cfg.domain.periodic_x),
+        t_(cfg.time.start) {
+    static_assert(D == 2, "scenes are 2D");
+    fill_particles(cfg, model_, p_);
+    if (model_.viscous() && model_.viscosity == ViscosityOperator::strain_rate) p_.enable_stress();
+    if (model_.boundary == BoundaryMethod::adami) p_.enable_wall_velocity();
+    control_.fixed = cfg.numerics.time_step == "fixed";
+    control_.dt_fixed = cfg.numerics.dt;
+    control_.cfl = cfg.numerics.cfl;
+    control_.force = cfg.numerics.force_factor;
+    control_.viscous = cfg.numerics.viscous_factor;
+    gate_removed_.assign(cfg.gates.size(), false);
+    remove_due_gates();
+    grid_.update(p_);
+    update_pressure(p_, model_);
+  }
+
+  /// One symplectic step; dt from the rates at the start of the step, clipped to `t_max`.
+  void step(Real t_max) {
+    remove_due_gates();
+    timed(times_.sort, [&] { grid_.update(p_); });
+    compute_rates();
+    limit_ = next_time_step(p_, model_, control_);
+    const Real dt = std::min(limit_.dt, t_max - t_);
+    const bool wall_rho = model_.boundary == BoundaryMethod::dynamic;
+    timed(times_.integrate, [&] { save_state(p_); predict(p_, dt / 2, wall_rho); wrap(); });
+    compute_rates();
+    timed(times_.integrate, [&] { correct(p_, dt, wall_rho); wrap(); });
+    t_ += dt;
+    dt_ = dt;
+    ++steps_;
+  }
+
+  /// Pressure from the EOS, wall state, viscous stress, then continuity and momentum.
+  void compute_rates() {
+    timed(times_.boundary, [&] {
+      update_pressure(p_, model_);
+      if (model_.boundary == BoundaryMethod::adami) dummy_wall_state(grid_, p_, W_, model_);
+    });
+    if (p_.has_stress()) timed(times_.stress, [&] { newtonian_stress(grid_, p_, W_, model_); });
+    timed(times_.rates, [&] { continuity_and_momentum(grid_, p_, W_, model_); });
+  }
+
+  Particles<D>& particles() noexcept { return p_; }
+  const Particles<D>& particles() const noexcept { return p_; }
+  const CellGrid<D>& grid() const noexcept { return grid_; }
+  const Model<D>& model() const noexcept { return model_; }
+  const SceneConfig& config() const noexcept { return cfg_; }
+  const K& kernel() const noexcept { return W_; }
+  Real time() const noexcept { return t_; }
+  Real last_dt() const noexcept { return dt_; }
+  DtLimit last_limit() const noexcept { return limit_.limit; }
+  long steps() const noexcept { return steps_; }
+  const PassTimes& pass_times() const noexcept { return times_; }
+  /// Pair interactions (i, j) with r < support in the current configuration (diagnostic, slow).
+  long count_pairs() const {
+    long c = 0;
+    for (Index i = 0; i < p_.size(); ++i)
+      grid_.for_each_neighbor(p_.x, i, [&](Index, const Vec<D>&, Real) { ++c; });
+    return c;
+  }
+
+ private:
+  void wrap() {
+    if (cfg_.domain.periodic_x) wrap_periodic_x(p_, cfg_.domain.min[0], grid_.period_x());
+  }
+  void remove_due_gates() {
+    for (std::size_t k = 0; k < cfg_.gates.size(); ++k) {
+      if (gate_removed_[k] || t_ < cfg_.gates[k].remove_time) continue;
+      const std::int32_t g = gate_group(cfg_, k);
+      p_.erase_if([&](Index i) { return p_.group[i] == g; });
+      gate_removed_[k] = true;
+    }
+  }
+  template <class F>
+  void timed(double& acc, F&& f) {
+    const auto t0 = std::chrono::steady_clock::now();
+    f();
+    acc += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+
+  SceneConfig cfg_;
+  Model<D> model_;
+  K W_;
+  Particles<D> p_;
+  CellGrid<D> grid_;
+  TimeStepControl control_;
+  StepLimit limit_{0, DtLimit::cfl};
+  Real t_ = 0, dt_ = 0;
+  long steps_ = 0;
+  std::vector<bool> gate_removed_;
+  PassTimes times_;
+};
+
+}  // namespace sph

@@ -1,0 +1,105 @@
+// Scene filling: particles on a dx lattice from the validated SceneConfig.
+#include <sph/scene/builder.hpp>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace sph {
+
+namespace {
+
+DensityDiffusion diffusion_of(const std::string& s) {
+  if (s == "fourtakas") return DensityDiffusion::fourtakas;
+  if (s == "molteni_colagrossi") return DensityDiffusion::molteni_colagrossi;
+  return DensityDiffusion::none;
+}
+
+/// Lattice points lo + (k + 1/2) dx inside [lo, hi] (a half-open count, robust to round-off).
+int lattice_count(Real lo, Real hi, Real dx) {
+  return std::max(0, static_cast<int>(std::floor((hi - lo) / dx + 1e-9)));
+}
+
+
+}  // namespace
+
+int tank_layers(const SceneConfig& cfg, const WallConfig& w) {
+  if (w.layers > 0) return w.layers;
+  return static_cast<int>(std::ceil(2 * cfg.h() / cfg.discretisation.dx - 1e-9));
+}
+
+Model<2> make_model(const SceneConfig& cfg) {
+  Model<2> m;
+  for (const auto& ph : cfg.phases) {
+    m.eos.emplace_back(ph.rho0, ph.c0);
+    m.mu.push_back(ph.dynamic_viscosity);
+  }
+  m.gravity = cfg.gravity;
+  m.h = cfg.h();
+  m.dx = cfg.discretisation.dx;
+  m.diffusion = diffusion_of(cfg.numerics.density_diffusion);
+  m.delta = cfg.numerics.delta;
+  m.alpha_av = cfg.numerics.artificial_viscosity;
+  m.viscosity = cfg.numerics.viscosity_operator == "morris" ? ViscosityOperator::morris
+                                                            : ViscosityOperator::strain_rate;
+  m.boundary = cfg.numerics.boundary == "dynamic" ? BoundaryMethod::dynamic : BoundaryMethod::adami;
+  return m;
+}
+
+void fill_particles(const SceneConfig& cfg, const Model<2>& model, Particles<2>& p) {
+  const Real dx = cfg.discretisation.dx;
+  const Real area = dx * dx;
+  const Real gy = -cfg.gravity[1];  // downward gravity magnitude [m/s^2]
+  std::int32_t group = 0;
+  for (const auto& b : cfg.blocks) {
+    const int ph = cfg.phase_index(b.phase);
+    if (ph < 0) throw std::invalid_argument("block phase '" + b.phase + "' is not defined");
+    const Tait& eos = model.eos[ph];
+    const int nx = lattice_count(b.min[0], b.max[0], dx), ny = lattice_count(b.min[1], b.max[1], dx);
+    for (int ky = 0; ky < ny; ++ky)
+      for (int kx = 0; kx < nx; ++kx) {
+        const Vec2 x(b.min[0] + (kx + 0.5) * dx, b.min[1] + (ky + 0.5) * dx);
+        Real rho = eos.rho0;
+        // Hydrostatic start: p = rho0 g (y_top - y), rho from the EOS (only for downward gravity).
+        if (b.hydrostatic && gy > 0) rho = eos.density(eos.rho0 * gy * (b.max[1] - x[1]));
+        p.push_back(x, b.velocity, rho, rho * area, ph, Kind::fluid, group);
+      }
+    ++group;
+  }
+  // Walls take the first phase as their reference (density of dummy particles, EOS inverse).
+  const std::int32_t wall_phase = 0;
+  const Real rho_w = model.eos[wall_phase].rho0;
+  auto add_wall = [&](const Vec2& x, const Vec2& v, std::int32_t g) {
+    p.push_back(x, v, rho_w, rho_w * area, wall_phase, Kind::wall, g);
+  };
+  for (const auto& w : cfg.walls) {
+    if (w.shape == "rectangle") {
+      const int nx = lattice_count(w.min[0], w.max[0], dx), ny = lattice_count(w.min[1], w.max[1], dx);
+      for (int ky = 0; ky < ny; ++ky)
+        for (int kx = 0; kx < nx; ++kx)
+          add_wall(Vec2(w.min[0] + (kx + 0.5) * dx, w.min[1] + (ky + 0.5) * dx), w.velocity, group);
+    } else {  // tank: lattice points of the outer box that are not inside the inner box
+      const Real t = tank_layers(cfg, w) * dx;
+      const bool sides = !cfg.domain.periodic_x;
+      const Vec2 lo(w.min[0] - (sides ? t : 0), w.min[1] - t);
+      const Vec2 hi(w.max[0] + (sides ? t : 0), w.max[1] + (w.open_top ? 0 : t));
+      const int nx = lattice_count(lo[0], hi[0], dx), ny = lattice_count(lo[1], hi[1], dx);
+      for (int ky = 0; ky < ny; ++ky)
+        for (int kx = 0; kx < nx; ++kx) {
+          const Vec2 x(lo[0] + (kx + 0.5) * dx, lo[1] + (ky + 0.5) * dx);
+          const bool in_x = x[0] > w.min[0] && x[0] < w.max[0];
+          const bool in_y = x[1] > w.min[1] && (w.open_top || x[1] < w.max[1]);
+          if (!(in_x && in_y)) add_wall(x, w.velocity, group);
+        }
+    }
+    ++group;
+  }
+  for (const auto& g : cfg.gates) {
+    const int nx = lattice_count(g.min[0], g.max[0], dx), ny = lattice_count(g.min[1], g.max[1], dx);
+    for (int ky = 0; ky < ny; ++ky)
+      for (int kx = 0; kx < nx; ++kx)
+        add_wall(Vec2(g.min[0] + (kx + 0.5) * dx, g.min[1] + (ky + 0.5) * dx), Vec2::Zero(), group);
+    ++group;
+  }
+}
+
+}  // namespace sph

@@ -1,0 +1,26 @@
+include(Catch)
+add_library(sph_catch_main OBJECT catch_main.cpp)
+target_link_libraries(sph_catch_main PUBLIC Catch2::Catch2)
+
+# Unit tests: fast, one concept each. Validation tests: physics against analytic/experimental data.
+file(GLOB SPH_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+file(GLOB SPH_VALIDATION_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/validation/*.cpp)
+foreach(kind unit validation)
+  if(kind STREQUAL unit)
+    set(srcs ${SPH_UNIT_TESTS})
+  else()
+    set(srcs ${SPH_VALIDATION_TESTS})
+  endif()
+  add_executable(${kind}_tests ${srcs} $<TARGET_OBJECTS:sph_catch_main>)
+  target_link_libraries(${kind}_tests PRIVATE sph::sph Catch2::Catch2 fmt::fmt hdf5::hdf5)
+  target_compile_definitions(${kind}_tests PRIVATE
+    SPH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    SPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    SPH_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+  catch_discover_tests(${kind}_tests TEST_PREFIX "${kind}: " PROPERTIES LABELS ${kind})
+endforeach()
+
+if(SPH_BUILD_APPS)
+  add_subdirectory(cli)
+endif()
+add_subdirectory(consumer_test)

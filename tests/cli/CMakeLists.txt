@@ -1,0 +1,7 @@
+# Command-line tests of the apps.
+add_test(NAME "cli: bad input gives one-line errors and writes nothing"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_bad_input.sh $<TARGET_FILE:sph_run> ${CMAKE_CURRENT_BINARY_DIR}/bad_input)
+add_test(NAME "cli: sph_run writes a complete run folder"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_run_folder.sh $<TARGET_FILE:sph_run> ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/run_folder)
+set_tests_properties("cli: bad input gives one-line errors and writes nothing"
+  "cli: sph_run writes a complete run folder" PROPERTIES LABELS cli)

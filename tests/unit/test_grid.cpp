@@ -1,0 +1,129 @@
+// Cell grid: neighbours equal a brute-force search before and after Morton re-ordering; the
+// re-ordering keeps every registered field consistent; periodic images are found.
+#include <sph/neighbors/cell_grid.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <random>
+#include <set>
+
+using namespace sph;
+
+namespace {
+
+using Pair = std::pair<std::int32_t, std::int32_t>;  // by particle id (group field used as id)
+
+std::set<Pair> brute_force(const Particles<2>& p, Real R, Real period = 0) {
+  std::set<Pair> s;
+  for (Index i = 0; i < p.size(); ++i)
+    for (Index j = 0; j < p.size(); ++j) {
+      if (i == j) continue;
+      Vec2 d = p.x[i] - p.x[j];
+      if (period > 0) d[0] -= period * std::round(d[0] / period);
+      if (d.squaredNorm() < R * R) s.insert({p.group[i], p.group[j]});
+    }
+  return s;
+}
+
+std::set<Pair> from_grid(const CellGrid<2>& g, const Particles<2>& p, Real R, Real period = 0) {
+  std::set<Pair> s;
+  for (Index i = 0; i < p.size(); ++i)
+    g.for_each_neighbor(p.x, i, [&](Index j, const Vec2& xij, Real r) {
+      Vec2 d = p.x[i] - p.x[j];
+      if (period > 0) d[0] -= period * std::round(d[0] / period);
+      CHECK((xij - d).norm() < 1e-12);
+      CHECK(r == Approx(d.norm()));
+      CHECK(r < R);
+      s.insert({p.group[i], p.group[j]});
+    });
+  return s;
+}
+
+void random_particles(Particles<2>& p, int n, const Vec2& lo, const Vec2& hi, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<Real> ux(lo[0], hi[0]), uy(lo[1], hi[1]);
+  for (int k = 0; k < n; ++k) {
+    const Vec2 x(ux(rng), uy(rng));
+    // Fields that encode the particle id, so consistency after sorting can be checked.
+    p.push_back(x, Vec2(k, -k), 1000 + k, 0.5 * k, k % 3, k % 2 ? Kind::wall : Kind::fluid, k);
+    p.p.back() = 3.0 * k;
+  }
+}
+
+}  // namespace
+
+TEST_CASE("cell-grid neighbours equal brute force before and after Morton re-ordering", "[grid]") {
+  Particles<2> p;
+  const Vec2 lo(0, 0), hi(1.0, 0.6);
+  random_particles(p, 1500, lo, hi, 42);
+  const Real R = 0.045;
+  // Before re-ordering: bin only by building a grid on a copy of the order (update sorts, so
+  // compare the neighbour sets by particle id, which are order-free).
+  const auto expected = brute_force(p, R);
+  CellGrid<2> g(lo, hi, R);
+  g.update(p);
+  CHECK(from_grid(g, p, R) == expected);
+  // Move particles and update again: still exact.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<Real> d(-0.02, 0.02);
+  for (auto& x : p.x) x += Vec2(d(rng), d(rng));
+  const auto expected2 = brute_force(p, R);
+  g.update(p);
+  CHECK(from_grid(g, p, R) == expected2);
+  CHECK(expected2.size() > 10000);
+}
+
+TEST_CASE("Morton re-ordering permutes every registered field consistently", "[grid]") {
+  Particles<2> p;
+  random_particles(p, 800, Vec2(0, 0), Vec2(2, 1), 3);
+  p.enable_stress();
+  CellGrid<2> g(Vec2(0, 0), Vec2(2, 1), 0.1);
+  g.update(p);
+  std::vector<int> seen(800, 0);
+  for (Index i = 0; i < p.size(); ++i) {
+    const int k = p.group[i];
+    ++seen[k];
+    CHECK(p.v[i] == Vec2(k, -k));
+    CHECK(p.rho[i] == 1000 + k);
+    CHECK(p.m[i] == 0.5 * k);
+    CHECK(p.p[i] == 3.0 * k);
+    CHECK(p.phase[i] == k % 3);
+    CHECK(p.kind[i] == (k % 2 ? Kind::wall : Kind::fluid));
+  }
+  CHECK(std::all_of(seen.begin(), seen.end(), [](int s) { return s == 1; }));
+  // Particles are grouped by cell: each cell's particles are one contiguous range.
+  std::set<Index> closed;
+  Index prev = g.cell_of_particle(0);
+  for (Index i = 1; i < p.size(); ++i) {
+    const Index c = g.cell_of_particle(i);
+    if (c != prev) { CHECK(closed.count(c) == 0); closed.insert(prev); prev = c; }
+  }
+  CHECK(p.tau.size() == p.x.size());
+}
+
+TEST_CASE("periodic x: neighbours across the boundary are found with the minimum image", "[grid]") {
+  Particles<2> p;
+  const Vec2 lo(0, 0), hi(0.5, 0.3);
+  random_particles(p, 600, lo, hi, 11);
+  const Real R = 0.06;
+  CellGrid<2> g(lo, hi, R, true);
+  g.update(p);
+  const auto expected = brute_force(p, R, 0.5);
+  CHECK(from_grid(g, p, R, 0.5) == expected);
+  CHECK(g.cell_size(0) >= R);
+}
+
+TEST_CASE("erase_if compacts every field and keeps the order", "[grid]") {
+  Particles<2> p;
+  random_particles(p, 100, Vec2(0, 0), Vec2(1, 1), 5);
+  const Index removed = p.erase_if([&](Index i) { return p.group[i] % 4 == 0; });
+  CHECK(removed == 25);
+  CHECK(p.size() == 75);
+  CHECK(p.a.size() == 75);
+  for (Index i = 0; i < p.size(); ++i) {
+    CHECK(p.group[i] % 4 != 0);
+    CHECK(p.rho[i] == 1000 + p.group[i]);
+    if (i > 0) CHECK(p.group[i] > p.group[i - 1]);
+  }
+}
