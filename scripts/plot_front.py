@@ -55,14 +55,14 @@ def main():
     labels = args.label or [f"SPH, dx = a/{r['a'] / r['dx']:.0f}" for r in runs]
 
     print("Surge front Z = x/a against T = t sqrt(2g/a)  (bound: Martin & Moyce - 0.1 <= Z <= 1 + 2T)")
-    head = f"{'T [-]':>6} " + " ".join(f"{l[-12:]:>12}" for l in labels)
+    head = f"{'T [-]':>6} " + " ".join(f"{l[-16:]:>16}" for l in labels)
     print(head + f" {'Martin&Moyce':>12} {'Koshizuka&Oka':>13} {'Ritter':>7}")
     ok = True
     for T in (0.5, 1.0, 1.5, 2.0, 2.5):
         zs = [float(np.interp(T, r["T"], r["Z"])) for r in runs]
         mm, ko = float(np.interp(T, mm_T, mm_Z)), float(np.interp(T, ko_T, ko_Z))
         ok &= all(mm - 0.1 <= z <= 1 + 2 * T for z in zs)
-        print(f"{T:6.2f} " + " ".join(f"{z:12.3f}" for z in zs) + f" {mm:12.3f} {ko:13.3f} {1 + 2 * T:7.3f}")
+        print(f"{T:6.2f} " + " ".join(f"{z:16.3f}" for z in zs) + f" {mm:12.3f} {ko:13.3f} {1 + 2 * T:7.3f}")
     print("front within the experimental band and Ritter's bound:", "yes" if ok else "NO")
 
     import matplotlib

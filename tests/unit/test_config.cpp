@@ -214,7 +214,7 @@ TEST_CASE("a minimal scene gets every default", "[config]") {
   CHECK(c.time.progress_interval == 5.0);
   CHECK(c.gravity == sph::Vec2(0.0, -9.81));
   CHECK(c.discretisation.h_over_dx == 1.3);
-  CHECK(c.discretisation.kernel == "wendland_c2");
+  CHECK(c.discretisation.kernel == "cubic_spline");
   CHECK(c.numerics.integrator == "symplectic");
   CHECK(c.numerics.time_step == "adaptive");
   CHECK(c.numerics.dt == 1e-5);
@@ -224,7 +224,7 @@ TEST_CASE("a minimal scene gets every default", "[config]") {
   CHECK(c.numerics.density_diffusion == "fourtakas");
   CHECK(c.numerics.delta == 0.1);
   CHECK(c.numerics.artificial_viscosity == 0.0);
-  CHECK(c.numerics.viscosity_operator == "strain_rate");
+  CHECK(c.numerics.viscosity_operator == "morris");
   CHECK(c.numerics.boundary == "adami");
   REQUIRE(c.phases.size() == 1);
   CHECK(c.phases[0].rho0 == 1000.0);
@@ -286,7 +286,7 @@ TEST_CASE("resolved_json shows every key with its default", "[config]") {
   }
   // Defaults and overrides with their values: shortest exact numbers, vectors on one line.
   require_contains(
-      j, {"\"h_over_dx\": 1.3", "\"kernel\": \"wendland_c2\"", "\"cfl\": 0.2,", "\"dt\": 1e-05",
+      j, {"\"h_over_dx\": 1.3", "\"kernel\": \"cubic_spline\"", "\"cfl\": 0.2,", "\"dt\": 1e-05",
           "\"c0\": 20.0", "\"g\": [0.0, -9.81]", "\"end\": 0.75", "\"shape\": \"tank\"",
           "\"layers\": 0", "\"walls\": [\n", "\"gates\": []", "\"title\": \"minimal\""});
   CHECK(j.find("0.10000000000000001") == std::string::npos);
@@ -486,8 +486,8 @@ TEST_CASE("method names must be one of the allowed names", "[config]") {
     const ConfigError e = error_of(with("dx = 0.02", "dx = 0.02\nkernel = \"gauss\""));
     CHECK(e.key() == "discretisation.kernel");
     CHECK(e.line() == 9);
-    require_contains(e.what(), {"discretisation.kernel = \"gauss\" is not one of \"wendland_c2\", "
-                                "\"cubic_spline\""});
+    require_contains(e.what(), {"discretisation.kernel = \"gauss\" is not one of \"cubic_spline\", "
+                                "\"wendland_c2\""});
   }
   SECTION("density diffusion, with a suggestion") {
     const ConfigError e =
@@ -500,7 +500,7 @@ TEST_CASE("method names must be one of the allowed names", "[config]") {
     const std::vector<std::pair<std::string, std::string>> cases = {
         {"integrator = \"euler\"", "\"symplectic\""},
         {"time_step = \"variable\"", "\"adaptive\", \"fixed\""},
-        {"viscosity_operator = \"laplacian\"", "\"strain_rate\", \"morris\""},
+        {"viscosity_operator = \"laplacian\"", "\"morris\", \"strain_rate\""},
         {"boundary = \"mirror\"", "\"adami\", \"dynamic\""},
     };
     for (const auto& [line, names] : cases) {

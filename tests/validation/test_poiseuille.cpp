@@ -40,7 +40,7 @@ g = [1.0e-4, 0.0]
 [discretisation]
 dx = {}
 h_over_dx = 1.3
-kernel = "wendland_c2"
+kernel = "cubic_spline"
 [numerics]
 density_diffusion = "none"
 viscosity_operator = "{}"

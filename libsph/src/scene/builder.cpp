@@ -2,6 +2,7 @@
 #include <sph/scene/builder.hpp>
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace sph {
@@ -68,15 +69,33 @@ void fill_particles(const SceneConfig& cfg, const Model<2>& model, Particles<2>&
   // Walls take the first phase as their reference (density of dummy particles, EOS inverse).
   const std::int32_t wall_phase = 0;
   const Real rho_w = model.eos[wall_phase].rho0;
-  auto add_wall = [&](const Vec2& x, const Vec2& v, std::int32_t g) {
+  // Wall geometry for the no-slip extrapolation: the unit normal of the nearest wall surface
+  // (pointing into the fluid) and the particle's depth behind it.
+  auto add_wall = [&](const Vec2& x, const Vec2& v, std::int32_t g, const Vec2& normal, Real depth) {
     p.push_back(x, v, rho_w, rho_w * area, wall_phase, Kind::wall, g);
+    if (p.has_wall_velocity()) { p.wall_normal.back() = normal; p.wall_depth.back() = depth; }
   };
+  // Inside a solid rectangle: the nearest face is the surface.
+  auto solid_surface = [](const Vec2& x, const Vec2& lo, const Vec2& hi, Vec2& n, Real& d) {
+    const Real dist[4] = {x[0] - lo[0], hi[0] - x[0], x[1] - lo[1], hi[1] - x[1]};
+    const Vec2 normal[4] = {Vec2(-1, 0), Vec2(1, 0), Vec2(0, -1), Vec2(0, 1)};
+    int k = 0;
+    for (int q = 1; q < 4; ++q) if (dist[q] < dist[k]) k = q;
+    n = normal[k];
+    d = dist[k];
+  };
+  Vec2 n;
+  Real d;
   for (const auto& w : cfg.walls) {
     if (w.shape == "rectangle") {
       const int nx = lattice_count(w.min[0], w.max[0], dx), ny = lattice_count(w.min[1], w.max[1], dx);
       for (int ky = 0; ky < ny; ++ky)
         for (int kx = 0; kx < nx; ++kx)
-          add_wall(Vec2(w.min[0] + (kx + 0.5) * dx, w.min[1] + (ky + 0.5) * dx), w.velocity, group);
+        {
+          const Vec2 x(w.min[0] + (kx + 0.5) * dx, w.min[1] + (ky + 0.5) * dx);
+          solid_surface(x, w.min, w.max, n, d);
+          add_wall(x, w.velocity, group, n, d);
+        }
     } else {  // tank: lattice points of the outer box that are not inside the inner box
       const Real t = tank_layers(cfg, w) * dx;
       const bool sides = !cfg.domain.periodic_x;
@@ -88,7 +107,13 @@ void fill_particles(const SceneConfig& cfg, const Model<2>& model, Particles<2>&
           const Vec2 x(lo[0] + (kx + 0.5) * dx, lo[1] + (ky + 0.5) * dx);
           const bool in_x = x[0] > w.min[0] && x[0] < w.max[0];
           const bool in_y = x[1] > w.min[1] && (w.open_top || x[1] < w.max[1]);
-          if (!(in_x && in_y)) add_wall(x, w.velocity, group);
+          if (in_x && in_y) continue;
+          // Outside the fluid box: the nearest point of the box is on the wall surface.
+          const Vec2 top(w.max[0], w.open_top ? std::numeric_limits<Real>::max() : w.max[1]);
+          const Vec2 nearest = x.cwiseMax(w.min).cwiseMin(top);
+          d = (nearest - x).norm();
+          n = d > 0 ? Vec2((nearest - x) / d) : Vec2(0, 1);
+          add_wall(x, w.velocity, group, n, d);
         }
     }
     ++group;
@@ -97,7 +122,11 @@ void fill_particles(const SceneConfig& cfg, const Model<2>& model, Particles<2>&
     const int nx = lattice_count(g.min[0], g.max[0], dx), ny = lattice_count(g.min[1], g.max[1], dx);
     for (int ky = 0; ky < ny; ++ky)
       for (int kx = 0; kx < nx; ++kx)
-        add_wall(Vec2(g.min[0] + (kx + 0.5) * dx, g.min[1] + (ky + 0.5) * dx), Vec2::Zero(), group);
+      {
+        const Vec2 x(g.min[0] + (kx + 0.5) * dx, g.min[1] + (ky + 0.5) * dx);
+        solid_surface(x, g.min, g.max, n, d);
+        add_wall(x, Vec2::Zero(), group, n, d);
+      }
     ++group;
   }
 }

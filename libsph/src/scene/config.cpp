@@ -652,7 +652,7 @@ void read_discretisation(const Context& ctx, toml::table& root, SceneConfig& cfg
       t.real("dx", std::nullopt,
              Range{Bound{0, false, {}}, Bound{extent, false, "(the smallest domain extent)"}}, "m");
   c.h_over_dx = t.real("h_over_dx", 1.3, closed(0.9, 3.0), "");
-  c.kernel = t.choice("kernel", {"wendland_c2", "cubic_spline"});
+  c.kernel = t.choice("kernel", {"cubic_spline", "wendland_c2"});
 }
 
 void read_numerics(const Context& ctx, toml::table& root, SceneConfig& cfg) {
@@ -667,7 +667,7 @@ void read_numerics(const Context& ctx, toml::table& root, SceneConfig& cfg) {
   c.density_diffusion = t.choice("density_diffusion", {"fourtakas", "molteni_colagrossi", "none"});
   c.delta = t.real("delta", 0.1, closed(0, 1), "");
   c.artificial_viscosity = t.real("artificial_viscosity", 0.0, closed(0, 10), "");
-  c.viscosity_operator = t.choice("viscosity_operator", {"strain_rate", "morris"});
+  c.viscosity_operator = t.choice("viscosity_operator", {"morris", "strain_rate"});
   c.boundary = t.choice("boundary", {"adami", "dynamic"});
 }
 

@@ -105,7 +105,7 @@ RunSummary run_with(const SceneConfig& cfg, const RunOptions& opt, const K& kern
   long particle_steps = 0;
   while (sim.time() < t_end - 1e-12 * std::max(Real(1), std::abs(t_end))) {
     sim.step(t_end);
-    particle_steps += p.size();
+    particle_steps += 2 * static_cast<long>(p.size());  // two force evaluations per step
     if (!std::isfinite(sim.last_dt()) || sim.last_dt() <= 0)
       throw std::runtime_error(fmt::format("time step collapsed to {} s at t = {} s, step {}",
                                            sim.last_dt(), sim.time(), sim.steps()));

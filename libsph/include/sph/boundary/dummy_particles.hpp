@@ -1,8 +1,12 @@
 #pragma once
 /// Wall (dummy) particle state of Adami, Hu & Adams (2012), J. Comput. Phys. 231:7057, eqs. 22-28:
 /// p_w = (sum_f p_f W_wf + (g - a_w) . sum_f rho_f x_wf W_wf) / sum_f W_wf   (x_wf = x_w - x_f),
-/// rho_w from p_w by the wall's equation of state, and the no-slip ghost velocity
-/// v_ghost = 2 v_w - sum_f v_f W_wf / sum_f W_wf used by the viscous terms only.
+/// rho_w from p_w by the wall's equation of state, and a no-slip ghost velocity for the viscous
+/// terms only. Adami's ghost velocity 2 v_w - v~ (v~ = sum_f v_f W_wf / sum_f W_wf) mirrors the
+/// smoothed fluid velocity at every wall depth; we extrapolate it linearly to the particle's
+/// depth d_w behind the wall surface instead (as Morris et al. 1997 do):
+///   v_ghost = v_w - (v~ - v_w) d_w / d~,   d~ = sum_f W_wf (distance of f from the surface) / sum_f W_wf,
+/// with d~ >= dx/2, so that the velocity vanishes on the wall surface (docs/theory.md).
 /// Walls move at their prescribed velocity (a_w = 0). Negative wall pressures are clipped at 0 so
 /// that fluid leaving a wall is not sucked back (documented in docs/theory.md).
 #include <sph/core/model.hpp>
@@ -16,8 +20,10 @@ void dummy_wall_state(const CellGrid<D>& grid, Particles<D>& p, const K& W, cons
   #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
     if (p.is_fluid(i)) continue;
-    Real sw = 0, spw = 0;
+    Real sw = 0, spw = 0, sd = 0;
     Vec<D> srx = Vec<D>::Zero(), svw = Vec<D>::Zero();
+    const Vec<D> n_i = p.wall_normal[i];
+    const Real d_i = p.wall_depth[i];
     grid.for_each_neighbor(p.x, i, [&](Index j, const Vec<D>& xij, Real r) {
       if (!p.is_fluid(j)) return;
       const Real w = W.w(r);
@@ -25,13 +31,16 @@ void dummy_wall_state(const CellGrid<D>& grid, Particles<D>& p, const K& W, cons
       spw += p.p[j] * w;
       srx += (p.rho[j] * w) * xij;
       svw += w * p.v[j];
+      sd += w * (-xij.dot(n_i) - d_i);  // distance of fluid j in front of the wall surface
     });
     const Tait& eos = model.eos[p.phase[i]];
     if (sw > 0) {
       const Real pw = std::max(Real(0), (spw + model.gravity.dot(srx)) / sw);
       p.p[i] = pw;
       p.rho[i] = eos.density(pw);
-      p.vw[i] = 2 * p.v[i] - svw / sw;
+      const bool has_normal = n_i.squaredNorm() > 0;
+      const Real ratio = has_normal ? d_i / std::max(sd / sw, Real(0.5) * model.dx) : Real(1);
+      p.vw[i] = p.v[i] - ratio * (svw / sw - p.v[i]);
     } else {
       p.p[i] = 0;
       p.rho[i] = eos.rho0;

@@ -31,6 +31,8 @@ class Particles {
   // Optional fields: empty unless enabled.
   std::vector<Mat<D>> tau;           ///< viscous (deviatoric) stress [Pa]  (strain-rate viscosity)
   std::vector<Vec<D>> vw;            ///< wall ghost velocity for no-slip [m/s] (dummy-particle walls)
+  std::vector<Vec<D>> wall_normal;   ///< unit normal of the wall surface, into the fluid (dummy walls)
+  std::vector<Real> wall_depth;      ///< distance of a wall particle behind the wall surface [m]
 
   Particles() {
     reg_.add("x", x, FieldRole::persistent, true);
@@ -51,7 +53,15 @@ class Particles {
   Particles& operator=(const Particles&) = delete;
 
   void enable_stress() { enable(tau, "tau", tau_on_); }
-  void enable_wall_velocity() { enable(vw, "vw", vw_on_); }
+  /// Dummy-particle walls: ghost velocity (scratch) and the wall geometry (persistent).
+  void enable_wall_velocity() {
+    if (vw_on_) return;
+    reg_.add("wall_normal", wall_normal, FieldRole::persistent, false);
+    reg_.add("wall_depth", wall_depth, FieldRole::persistent, false);
+    wall_normal.resize(size(), Vec<D>::Zero());
+    wall_depth.resize(size(), 0);
+    enable(vw, "vw", vw_on_);
+  }
   bool has_stress() const noexcept { return tau_on_; }
   bool has_wall_velocity() const noexcept { return vw_on_; }
 
@@ -63,6 +73,7 @@ class Particles {
                  std::int32_t grp) {
     x.push_back(xi); v.push_back(vi); rho.push_back(rhoi); p.push_back(0); m.push_back(mi);
     phase.push_back(ph); kind.push_back(k); group.push_back(grp);
+    if (vw_on_) { wall_normal.push_back(Vec<D>::Zero()); wall_depth.push_back(0); }
     resize_scratch();
   }
 

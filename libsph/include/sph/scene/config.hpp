@@ -30,7 +30,7 @@ struct TimeConfig {
 struct DiscretisationConfig {
   Real dx = 0.01;                     ///< [m] initial particle spacing, > 0
   Real h_over_dx = 1.3;               ///< [-] smoothing length h = h_over_dx * dx, in [0.9, 3]
-  std::string kernel = "wendland_c2"; ///< "wendland_c2" | "cubic_spline"
+  std::string kernel = "cubic_spline"; ///< "cubic_spline" (seed eq. 3) | "wendland_c2"
 };
 
 /// [numerics]: integrator, time-step control and stabilisation terms.
@@ -44,7 +44,7 @@ struct NumericsConfig {
   std::string density_diffusion = "fourtakas";  ///< "fourtakas" | "molteni_colagrossi" | "none"
   Real delta = 0.1;                             ///< [-] density-diffusion coefficient, [0, 1]
   Real artificial_viscosity = 0.0;              ///< [-] Monaghan alpha, [0, 10]; 0 = off
-  std::string viscosity_operator = "strain_rate";  ///< "strain_rate" (seed eqs 9-11) | "morris"
+  std::string viscosity_operator = "morris";  ///< "morris" (Laplacian of eq. 9) | "strain_rate" (eqs 9-11)
   std::string boundary = "adami";               ///< "adami" (dummy particles) | "dynamic" (DBC)
 };
 

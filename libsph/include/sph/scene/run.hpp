@@ -24,7 +24,7 @@ struct RunSummary {
   double wall_time = 0;        ///< [s]
   int snapshots = 0;
   int threads = 1;
-  double particle_steps_per_second = 0;
+  double particle_steps_per_second = 0;  ///< particles x force evaluations (2 per step) / s
 };
 
 /// Runs the scene; throws ConfigError for a bad scene (before anything is written) and

@@ -29,9 +29,9 @@ class Simulation {
         grid_(cfg.domain.min, cfg.domain.max, kernel.support(), cfg.domain.periodic_x),
         t_(cfg.time.start) {
     static_assert(D == 2, "scenes are 2D");
-    fill_particles(cfg, model_, p_);
     if (model_.viscous() && model_.viscosity == ViscosityOperator::strain_rate) p_.enable_stress();
     if (model_.boundary == BoundaryMethod::adami) p_.enable_wall_velocity();
+    fill_particles(cfg, model_, p_);
     control_.fixed = cfg.numerics.time_step == "fixed";
     control_.dt_fixed = cfg.numerics.dt;
     control_.cfl = cfg.numerics.cfl;
