@@ -48,7 +48,7 @@ TEST_CASE("dam-break surge front between Martin & Moyce - 0.1 and Ritter", "[val
                                      {"discretisation.dx=0.01", "time.end=0.3"});
   const Real a = cfg.blocks[0].max[0] - cfg.blocks[0].min[0];
   const Real scale = std::sqrt(2 * 9.81 / a);
-  Simulation<2, WendlandC2<2>> sim(cfg, WendlandC2<2>(cfg.h()));
+  Simulation<2, CubicSpline<2>> sim(cfg, CubicSpline<2>(cfg.h()));
   int checked = 0;
   for (Real T = 0.5; T <= 2.5 + 1e-9; T += 0.25) {
     const Real t = T / scale;

@@ -19,7 +19,7 @@ struct State {
 
 State run_with_threads(int threads, const SceneConfig& cfg, int steps) {
   omp_set_num_threads(threads);
-  Simulation<2, WendlandC2<2>> sim(cfg, WendlandC2<2>(cfg.h()));
+  Simulation<2, CubicSpline<2>> sim(cfg, CubicSpline<2>(cfg.h()));
   for (int k = 0; k < steps; ++k) sim.step(cfg.time.end);
   const auto& p = sim.particles();
   return {p.x, p.v, p.rho, p.p};

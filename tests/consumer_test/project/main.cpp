@@ -25,7 +25,7 @@ max = [0.4, 0.2]
 min = [0.0, 0.0]
 max = [0.4, 0.3]
 )", "consumer scene");
-  sph::Simulation<2, sph::WendlandC2<2>> sim(cfg, sph::WendlandC2<2>(cfg.h()));
+  sph::Simulation<2, sph::CubicSpline<2>> sim(cfg, sph::CubicSpline<2>(cfg.h()));
   const auto m0 = sph::fluid_budget(sim.particles(), 1, sim.model().gravity).mass[0];
   while (sim.time() < cfg.time.end) sim.step(cfg.time.end);
   const auto& p = sim.particles();

@@ -24,7 +24,7 @@ void dummy_wall_state(const CellGrid<D>& grid, Particles<D>& p, const K& W, cons
     Vec<D> srx = Vec<D>::Zero(), svw = Vec<D>::Zero();
     const Vec<D> n_i = p.wall_normal[i];
     const Real d_i = p.wall_depth[i];
-    grid.for_each_neighbor(p.x, i, [&](Index j, const Vec<D>& xij, Real r) {
+    grid.for_each_neighbor(p.x, i, [&](Index j, const Vec<D>& xij, Real r) SPH_INLINE {
       if (!p.is_fluid(j)) return;
       const Real w = W.w(r);
       sw += w;

@@ -3,6 +3,13 @@
 #include <Eigen/Core>
 #include <cstdint>
 
+/// Forces inlining of the pair lambdas into the neighbour loops (the only macro besides asserts).
+#if defined(__GNUC__)
+#define SPH_INLINE __attribute__((always_inline))
+#else
+#define SPH_INLINE
+#endif
+
 namespace sph {
 
 using Real = double;           ///< all physics in double precision

@@ -76,7 +76,7 @@ class CellGrid {
   /// Calls f(j, x_ij, r) for every j != i with r = |x_i - x_j| < support (x_ij = x_i - x_j,
   /// minimum image across a periodic x boundary). Neighbour order is deterministic.
   template <class F>
-  void for_each_neighbor(const std::vector<Vec<D>>& x, Index i, F&& f) const {
+  SPH_INLINE void for_each_neighbor(const std::vector<Vec<D>>& x, Index i, F&& f) const {
     const auto c = coords(cell_[i]);
     const Vec<D> xi = x[i];
     if constexpr (D == 2) {
@@ -146,13 +146,16 @@ class CellGrid {
     return true;
   }
   template <class F>
-  void visit_cell(const std::vector<Vec<D>>& x, Index i, const Vec<D>& xi, Real shift, Index cell,
+  SPH_INLINE void visit_cell(const std::vector<Vec<D>>& x, Index i, const Vec<D>& xi, Real shift, Index cell,
                   F& f) const {
     const Index r = rank_[cell];
     const Index end = start_[r + 1];
+    // x_i - (x_j - shift): the shift is applied once per cell, never as a partial write of x_ij
+    // inside the loop (that stalls store forwarding on every candidate).
+    Vec<D> xs = xi;
+    xs[0] += shift;
     for (Index j = start_[r]; j < end; ++j) {
-      Vec<D> xij = xi - x[j];
-      xij[0] += shift;  // x_i - (x_j - shift)
+      const Vec<D> xij = xs - x[j];
       const Real r2 = xij.squaredNorm();
       if (r2 < support2_ && j != i) f(j, xij, std::sqrt(r2));
     }

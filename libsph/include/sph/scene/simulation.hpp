@@ -11,6 +11,9 @@
 #include <sph/terms/viscous_stress.hpp>
 
 #include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace sph {
@@ -29,6 +32,10 @@ class Simulation {
         grid_(cfg.domain.min, cfg.domain.max, kernel.support(), cfg.domain.periodic_x),
         t_(cfg.time.start) {
     static_assert(D == 2, "scenes are 2D");
+    if (cfg.discretisation.kernel != K::name || std::abs(kernel.h - cfg.h()) > 1e-12 * cfg.h())
+      throw std::invalid_argument(std::string("Simulation: kernel ") + K::name + " with h = " +
+                                  std::to_string(kernel.h) + " m does not match the scene's " +
+                                  cfg.discretisation.kernel + " with h = " + std::to_string(cfg.h()) + " m");
     if (model_.viscous() && model_.viscosity == ViscosityOperator::strain_rate) p_.enable_stress();
     if (model_.boundary == BoundaryMethod::adami) p_.enable_wall_velocity();
     fill_particles(cfg, model_, p_);

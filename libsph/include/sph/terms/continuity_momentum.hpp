@@ -43,7 +43,7 @@ void continuity_and_momentum(const CellGrid<D>& grid, Particles<D>& p, const K& 
     const Real mui = model.mu[phi];
     Real drho_v = 0, drho_d = 0;  // velocity-divergence and diffusion parts
     Vec<D> acc = Vec<D>::Zero();
-    grid.for_each_neighbor(p.x, i, [&](Index j, const Vec<D>& xij, Real r) {
+    grid.for_each_neighbor(p.x, i, [&](Index j, const Vec<D>& xij, Real r) SPH_INLINE {
       const Real F = W.grad_factor(r);
       const Vec<D> gW = F * xij;
       const Real rhoj = p.rho[j];

@@ -20,7 +20,7 @@ template <int D, class K>
 Mat<D> strain_rate(const CellGrid<D>& grid, const Particles<D>& p, const K& W, Index i) {
   Mat<D> gv = Mat<D>::Zero();  // gv(a, b) = d u^b / d x^a
   const Vec<D> ui = viscous_velocity(p, i);
-  grid.for_each_neighbor(p.x, i, [&](Index j, const Vec<D>& xij, Real r) {
+  grid.for_each_neighbor(p.x, i, [&](Index j, const Vec<D>& xij, Real r) SPH_INLINE {
     const Real vj = p.m[j] / p.rho[j];
     gv.noalias() += (vj * W.grad_factor(r)) * xij * (viscous_velocity(p, j) - ui).transpose();
   });
