@@ -1,5 +1,7 @@
 // sph_bench: times the water step on the benchmark dam break (1 m x 2 m column in a 4 m x 3 m
-// tank), I/O off, neighbour search and sorting included.
+// tank), I/O off, neighbour search and sorting included. Per-pass times: grid (binning and the
+// Morton counting sort), sort (permuting every field), eos+walls, stress (strain-rate operator
+// only), continuity+momentum (one fused pass), integrate.
 //   sph_bench [--dp DX] [--threads N] [--steps S] [--h-over-dx R] [--kernel NAME] [--json]
 // particle_steps_per_second counts particles x force evaluations per second: the symplectic
 // scheme evaluates the rates twice per step, and each evaluation counts (docs/performance.md).
@@ -90,6 +92,7 @@ int main(int argc, char** argv) {
       o.set("wall_time_s", wall).set("particle_steps_per_second", pss);
       o.set("pair_interactions_per_second", ips);
       o.set("interactions_per_particle", static_cast<double>(pairs) / n);
+      o.set("ms_per_step_grid", (after.grid - before.grid) * per);
       o.set("ms_per_step_sort", (after.sort - before.sort) * per);
       o.set("ms_per_step_eos_walls", (after.boundary - before.boundary) * per);
       o.set("ms_per_step_stress", (after.stress - before.stress) * per);
@@ -106,8 +109,8 @@ int main(int argc, char** argv) {
       fmt::print("  particle-steps/s        {:.3e}  (particles x force evaluations / s)\n", pss);
       fmt::print("  pair interactions/s     {:.3e}  ({:.1f} neighbours per particle)\n", ips,
                  static_cast<double>(pairs) / n);
-      fmt::print("  per step [ms]: sort {:.3f}  eos+walls {:.3f}  stress {:.3f}  continuity+momentum {:.3f}  integrate {:.3f}\n",
-                 (after.sort - before.sort) * per, (after.boundary - before.boundary) * per,
+      fmt::print("  per step [ms]: grid {:.3f}  sort {:.3f}  eos+walls {:.3f}  stress {:.3f}  continuity+momentum {:.3f}  integrate {:.3f}\n",
+                 (after.grid - before.grid) * per, (after.sort - before.sort) * per, (after.boundary - before.boundary) * per,
                  (after.stress - before.stress) * per, (after.rates - before.rates) * per,
                  (after.integrate - before.integrate) * per);
     }

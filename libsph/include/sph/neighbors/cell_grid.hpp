@@ -51,12 +51,18 @@ class CellGrid {
 
   /// Bins, Morton-sorts (permuting every registered field of p) and builds the cell ranges.
   void update(Particles<D>& p) {
-    const Index n = p.size();
+    bin(p.x);
+    reorder(p);
+  }
+
+  /// Bins the positions and computes the Morton order and the cell ranges of the sorted state.
+  void bin(const std::vector<Vec<D>>& x) {
+    const Index n = static_cast<Index>(x.size());
     cell_.resize(n);
     key_.resize(n);
     #pragma omp parallel for schedule(static)
     for (Index i = 0; i < n; ++i) {
-      cell_[i] = cell_of(p.x[i]);
+      cell_[i] = cell_of(x[i]);
       key_[i] = rank_[cell_[i]];
     }
     // Stable counting sort by Morton rank: deterministic, independent of the thread count.
@@ -66,6 +72,11 @@ class CellGrid {
     order_.resize(n);
     fill_.assign(start_.begin(), start_.end() - 1);
     for (Index i = 0; i < n; ++i) order_[fill_[key_[i]]++] = i;
+  }
+
+  /// Applies the order computed by bin() to every registered field of p.
+  void reorder(Particles<D>& p) {
+    const Index n = p.size();
     p.permute(order_);
     sorted_cell_.resize(n);
     #pragma omp parallel for schedule(static)

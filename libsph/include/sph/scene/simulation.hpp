@@ -53,7 +53,8 @@ class Simulation {
   /// One symplectic step; dt from the rates at the start of the step, clipped to `t_max`.
   void step(Real t_max) {
     remove_due_gates();
-    timed(times_.sort, [&] { grid_.update(p_); });
+    timed(times_.grid, [&] { grid_.bin(p_.x); });
+    timed(times_.sort, [&] { grid_.reorder(p_); });
     compute_rates();
     limit_ = next_time_step(p_, model_, control_);
     const Real dt = std::min(limit_.dt, t_max - t_);
