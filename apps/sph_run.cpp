@@ -1,13 +1,13 @@
 // sph_run: run a scene file to its end time.
-//   sph_run SCENE.toml --output DIR [--set key=value ...] [--threads N] [--end-time T] [--overwrite]
+//   sph_run SCENE.toml --output DIR [--set key=value ...] [--threads N] [--end-time T]
+//   [--overwrite]
 // Exit codes: 0 success, 1 usage error, 2 scene-file error, 3 output-folder error, 4 run failure.
-#include <sph/io/text_output.hpp>
-#include <sph/scene/run.hpp>
-
-#include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
+#include <CLI/CLI.hpp>
 #include <exception>
+#include <sph/io/text_output.hpp>
+#include <sph/scene/run.hpp>
 
 int main(int argc, char** argv) {
   CLI::App app{"libsph: run an SPH scene file (2D weakly-compressible SPH)"};
@@ -17,13 +17,17 @@ int main(int argc, char** argv) {
   double end_time = -1;
   bool overwrite = false, quiet = false;
   app.add_option("scene", scene, "scene file (TOML); keys in docs/config.md")->required();
-  app.add_option("--output,-o", output, "run folder for snapshots, timeseries.csv and run.json")->required();
-  app.add_option("--set", sets, "override a scene key, e.g. --set discretisation.dx=0.01 (repeatable)");
-  app.add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::Range(1, 1024));
+  app.add_option("--output,-o", output, "run folder for snapshots, timeseries.csv and run.json")
+      ->required();
+  app.add_option("--set", sets,
+                 "override a scene key, e.g. --set discretisation.dx=0.01 (repeatable)");
+  app.add_option("--threads", threads, "OpenMP threads (default: all cores)")
+      ->check(CLI::Range(1, 1024));
   app.add_option("--end-time", end_time, "override time.end [s]");
   app.add_flag("--overwrite", overwrite, "write into a non-empty output folder");
   app.add_flag("--quiet,-q", quiet, "no progress lines");
-  app.set_version_flag("--version", std::string(sph::io::version()) + " (" + sph::io::git_hash() + ")");
+  app.set_version_flag("--version",
+                       std::string(sph::io::version()) + " (" + sph::io::git_hash() + ")");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -55,10 +59,11 @@ int main(int argc, char** argv) {
   try {
     fmt::print("sph_run: {} -> {}\n", scene, output);
     const auto s = sph::run_scene(cfg, opt);
-    fmt::print("sph_run: done: {} particles, {} steps to t = {:.4g} s in {:.1f} s wall time on {} threads "
-               "({:.3g} particle-steps/s), {} snapshots\n",
-               s.particles, s.steps, s.end_time, s.wall_time, s.threads, s.particle_steps_per_second,
-               s.snapshots);
+    fmt::print(
+        "sph_run: done: {} particles, {} steps to t = {:.4g} s in {:.1f} s wall time on {} threads "
+        "({:.3g} particle-steps/s), {} snapshots\n",
+        s.particles, s.steps, s.end_time, s.wall_time, s.threads, s.particle_steps_per_second,
+        s.snapshots);
   } catch (const std::exception& e) {
     fmt::print(stderr, "sph_run: error: {}\n", e.what());
     return 4;

@@ -5,15 +5,14 @@
 //   sph_bench [--dp DX] [--threads N] [--steps S] [--h-over-dx R] [--kernel NAME] [--json]
 // particle_steps_per_second counts particles x force evaluations per second: the symplectic
 // scheme evaluates the rates twice per step, and each evaluation counts (docs/performance.md).
-#include <sph/io/text_output.hpp>
-#include <sph/kernels/kernels.hpp>
-#include <sph/scene/simulation.hpp>
-
-#include <CLI/CLI.hpp>
 #include <fmt/core.h>
 #include <omp.h>
 
+#include <CLI/CLI.hpp>
 #include <chrono>
+#include <sph/io/text_output.hpp>
+#include <sph/kernels/kernels.hpp>
+#include <sph/scene/simulation.hpp>
 
 namespace {
 
@@ -45,7 +44,8 @@ shape = "tank"
 min = [0.0, 0.0]
 max = [4.0, 3.0]
 open_top = true
-)", dp, h_over_dx, kernel);
+)",
+                     dp, h_over_dx, kernel);
 }
 
 }  // namespace
@@ -75,7 +75,8 @@ int main(int argc, char** argv) {
     const double t_sim0 = sim.time();
     const auto t0 = std::chrono::steady_clock::now();
     for (int k = 0; k < steps; ++k) sim.step(cfg.time.end);
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const auto& after = sim.pass_times();
     const long n = sim.particles().size();
     const long pairs = sim.count_pairs();  // ordered pairs i != j within the support
@@ -100,19 +101,21 @@ int main(int argc, char** argv) {
       o.set("ms_per_step_integrate", (after.integrate - before.integrate) * per);
       fmt::print("{}\n", o.str());
     } else {
-      fmt::print("dam break benchmark: dp = {} m, h = {} dp, kernel {}, {} threads\n", dp, h_over_dx,
-                 kernel, omp_get_max_threads());
+      fmt::print("dam break benchmark: dp = {} m, h = {} dp, kernel {}, {} threads\n", dp,
+                 h_over_dx, kernel, omp_get_max_threads());
       fmt::print("  particles               {}\n", n);
-      fmt::print("  steps                   {} (2 force evaluations each), {:.4f} s simulated\n", steps,
-                 sim.time() - t_sim0);
+      fmt::print("  steps                   {} (2 force evaluations each), {:.4f} s simulated\n",
+                 steps, sim.time() - t_sim0);
       fmt::print("  wall time               {:.3f} s\n", wall);
       fmt::print("  particle-steps/s        {:.3e}  (particles x force evaluations / s)\n", pss);
       fmt::print("  pair interactions/s     {:.3e}  ({:.1f} neighbours per particle)\n", ips,
                  static_cast<double>(pairs) / n);
-      fmt::print("  per step [ms]: grid {:.3f}  sort {:.3f}  eos+walls {:.3f}  stress {:.3f}  continuity+momentum {:.3f}  integrate {:.3f}\n",
-                 (after.grid - before.grid) * per, (after.sort - before.sort) * per, (after.boundary - before.boundary) * per,
-                 (after.stress - before.stress) * per, (after.rates - before.rates) * per,
-                 (after.integrate - before.integrate) * per);
+      fmt::print(
+          "  per step [ms]: grid {:.3f}  sort {:.3f}  eos+walls {:.3f}  stress {:.3f}  "
+          "continuity+momentum {:.3f}  integrate {:.3f}\n",
+          (after.grid - before.grid) * per, (after.sort - before.sort) * per,
+          (after.boundary - before.boundary) * per, (after.stress - before.stress) * per,
+          (after.rates - before.rates) * per, (after.integrate - before.integrate) * per);
     }
     return 0;
   });

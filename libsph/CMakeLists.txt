@@ -17,7 +17,8 @@ target_link_libraries(sph
   PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
   PRIVATE tomlplusplus::tomlplusplus fmt::fmt hdf5::hdf5)
 target_compile_definitions(sph PRIVATE SPH_VERSION="${PROJECT_VERSION}" SPH_GIT_HASH="${SPH_GIT_HASH}")
-target_compile_options(sph PRIVATE -Wall -Wextra)
+# -Wno-restrict: GCC 12 false positive on std::string concatenation (GCC bug 105329).
+target_compile_options(sph PRIVATE -Wall -Wextra $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 if(SPH_NATIVE)
   target_compile_options(sph PUBLIC -march=native)
 endif()

@@ -3,7 +3,7 @@
 # a machine that has everything runs no apt-get at all.
 set -euo pipefail
 packages=(g++ cmake make git pkg-config libeigen3-dev libhdf5-dev libcli11-dev catch2 libfmt-dev
-          libtomlplusplus-dev python3 python3-numpy python3-matplotlib python3-h5py)
+          libtomlplusplus-dev clang-format python3 python3-numpy python3-matplotlib python3-h5py)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

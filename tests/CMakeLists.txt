@@ -24,3 +24,7 @@ if(SPH_BUILD_APPS)
   add_subdirectory(cli)
 endif()
 add_subdirectory(consumer_test)
+
+add_test(NAME "format: every C++ file follows .clang-format"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format/check_format.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties("format: every C++ file follows .clang-format" PROPERTIES LABELS format)

@@ -1,12 +1,10 @@
 // Cell grid: neighbours equal a brute-force search before and after Morton re-ordering; the
 // re-ordering keeps every registered field consistent; periodic images are found.
-#include <sph/neighbors/cell_grid.hpp>
-
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <random>
 #include <set>
+#include <sph/neighbors/cell_grid.hpp>
 
 using namespace sph;
 
@@ -97,7 +95,11 @@ TEST_CASE("Morton re-ordering permutes every registered field consistently", "[g
   Index prev = g.cell_of_particle(0);
   for (Index i = 1; i < p.size(); ++i) {
     const Index c = g.cell_of_particle(i);
-    if (c != prev) { CHECK(closed.count(c) == 0); closed.insert(prev); prev = c; }
+    if (c != prev) {
+      CHECK(closed.count(c) == 0);
+      closed.insert(prev);
+      prev = c;
+    }
   }
   CHECK(p.tau.size() == p.x.size());
 }

@@ -1,12 +1,8 @@
 // I/O layer: HDF5 snapshots, XDMF series, CSV and JSON run outputs.
-#include <sph/io/hdf5_snapshot.hpp>
-#include <sph/io/text_output.hpp>
-#include <sph/io/xdmf.hpp>
-
-#include <catch2/catch.hpp>
 #include <unistd.h>
 
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -15,6 +11,9 @@
 #include <fstream>
 #include <limits>
 #include <random>
+#include <sph/io/hdf5_snapshot.hpp>
+#include <sph/io/text_output.hpp>
+#include <sph/io/xdmf.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -122,7 +121,7 @@ bool python_h5py_available() {
 
 /// A small 3-particle state: positions (3 x 2), velocity (3 x 2), density, kind, ids.
 struct Sample {
-  std::vector<double> x{0.0,    0.1,  1.0 / 3.0,
+  std::vector<double> x{0.0,       0.1,   1.0 / 3.0,
                         -2.5e-300, 1e300, std::numeric_limits<double>::denorm_min()};
   std::vector<double> v{1, 2, 3, 4, 5, 6};
   std::vector<double> rho{1000.0, 999.999999999, -0.0};
@@ -227,8 +226,7 @@ TEST_CASE("snapshot errors name the file", "[io]") {
   Sample s;
   const std::string missing_dir = dir.file("no/such/folder/s.h5");
   CHECK_THROWS_AS(write_snapshot(missing_dir, 0, 0, 3, s.views()), std::runtime_error);
-  CHECK_THROWS_WITH(write_snapshot(missing_dir, 0, 0, 3, s.views()),
-                    Catch::Contains(missing_dir));
+  CHECK_THROWS_WITH(write_snapshot(missing_dir, 0, 0, 3, s.views()), Catch::Contains(missing_dir));
 
   const std::string missing_file = dir.file("absent.h5");
   CHECK_THROWS_AS(read_snapshot(missing_file), std::runtime_error);

@@ -1,9 +1,7 @@
 // Kernels: normalisation on a lattice, compact support, gradient antisymmetry and consistency.
-#include <sph/kernels/kernels.hpp>
-
 #include <catch2/catch.hpp>
-
 #include <cmath>
+#include <sph/kernels/kernels.hpp>
 
 using namespace sph;
 
@@ -39,7 +37,9 @@ Real radial_integral_2d(const K& W) {
 template <class K>
 void check_kernel(const K& W) {
   const Real h = W.h;
-  SECTION("continuous normalisation is 1") { CHECK(radial_integral_2d(W) == Approx(1).epsilon(1e-9)); }
+  SECTION("continuous normalisation is 1") {
+    CHECK(radial_integral_2d(W) == Approx(1).epsilon(1e-9));
+  }
   SECTION("lattice normalisation within 1e-3 once h/dx >= 2.2") {
     // At h/dx = 1.3 the lattice sum is 1.0000 (cubic) but 1.010 (Wendland C2): docs/theory.md.
     for (Real ratio : {2.2, 2.5, 3.0}) {
@@ -88,7 +88,10 @@ TEST_CASE("Wendland C2 kernel", "[kernel]") {
 }
 
 TEST_CASE("kernels are chosen by name", "[kernel]") {
-  CHECK(with_kernel<2>("wendland_c2", 0.1, [](const auto& W) { return std::string(W.name); }) == "wendland_c2");
-  CHECK(with_kernel<2>("cubic_spline", 0.1, [](const auto& W) { return std::string(W.name); }) == "cubic_spline");
-  CHECK_THROWS_AS(with_kernel<2>("gauss", 0.1, [](const auto& W) { return W.h; }), std::invalid_argument);
+  CHECK(with_kernel<2>("wendland_c2", 0.1, [](const auto& W) { return std::string(W.name); }) ==
+        "wendland_c2");
+  CHECK(with_kernel<2>("cubic_spline", 0.1, [](const auto& W) { return std::string(W.name); }) ==
+        "cubic_spline");
+  CHECK_THROWS_AS(with_kernel<2>("gauss", 0.1, [](const auto& W) { return W.h; }),
+                  std::invalid_argument);
 }

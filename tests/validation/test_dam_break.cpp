@@ -1,14 +1,13 @@
 // Dry-bed dam break (Martin & Moyce 1952; Koshizuka & Oka 1996): the surge front Z = x/a against
 // T = t sqrt(2g/a) must lie between the experimental curve minus 0.1 and Ritter's inviscid bound
 // Z = 1 + 2T for 0.5 <= T <= 2.5. The scene is configs/dam_break.toml at dx = a/25.
+#include <fmt/core.h>
+
+#include <catch2/catch.hpp>
+#include <fstream>
 #include <sph/diag/front.hpp>
 #include <sph/kernels/kernels.hpp>
 #include <sph/scene/simulation.hpp>
-
-#include <catch2/catch.hpp>
-#include <fmt/core.h>
-
-#include <fstream>
 #include <sstream>
 
 using namespace sph;
@@ -33,14 +32,18 @@ Curve read_curve(const std::string& file) {
     if (line.empty() || line[0] == '#') continue;
     std::istringstream s(line);
     Real t, z;
-    if (s >> t >> z) { c.T.push_back(t); c.Z.push_back(z); }
+    if (s >> t >> z) {
+      c.T.push_back(t);
+      c.Z.push_back(z);
+    }
   }
   return c;
 }
 
 }  // namespace
 
-TEST_CASE("dam-break surge front between Martin & Moyce - 0.1 and Ritter", "[validation][dam_break]") {
+TEST_CASE("dam-break surge front between Martin & Moyce - 0.1 and Ritter",
+          "[validation][dam_break]") {
   const Curve mm = read_curve("lethe_martin_moyce_n2eq2.txt");
   const Curve ko = read_curve("pysph_ko_data.txt");
   REQUIRE(mm.T.size() > 10);
@@ -54,8 +57,10 @@ TEST_CASE("dam-break surge front between Martin & Moyce - 0.1 and Ritter", "[val
     const Real t = T / scale;
     while (sim.time() < t) sim.step(t);
     const Real Z = (front_position(sim.particles(), 0.0, 2 * cfg.discretisation.dx) - 0.0) / a;
-    fmt::print("dam break dx = a/{:.0f}: T = {:.2f}  Z = {:.3f}  (Martin & Moyce {:.3f}, Koshizuka & Oka {:.3f}, Ritter {:.3f})\n",
-               a / cfg.discretisation.dx, T, Z, mm.at(T), ko.at(T), 1 + 2 * T);
+    fmt::print(
+        "dam break dx = a/{:.0f}: T = {:.2f}  Z = {:.3f}  (Martin & Moyce {:.3f}, Koshizuka & Oka "
+        "{:.3f}, Ritter {:.3f})\n",
+        a / cfg.discretisation.dx, T, Z, mm.at(T), ko.at(T), 1 + 2 * T);
     INFO("T = " << T << ", Z = " << Z);
     CHECK(Z >= mm.at(T) - 0.1);
     CHECK(Z <= 1 + 2 * T);

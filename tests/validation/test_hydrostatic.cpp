@@ -1,12 +1,12 @@
 // Hydrostatic tank: after settling, the pressure along the depth follows rho0 g (H - y) within
 // 3% away from the free surface (layer means, and the rms of the particle values); no particle
 // crosses a wall; mass is conserved exactly.
+#include <fmt/core.h>
+
+#include <catch2/catch.hpp>
 #include <sph/diag/conservation.hpp>
 #include <sph/kernels/kernels.hpp>
 #include <sph/scene/simulation.hpp>
-
-#include <catch2/catch.hpp>
-#include <fmt/core.h>
 
 using namespace sph;
 
@@ -40,15 +40,18 @@ max = [0.3, 0.4]
 shape = "tank"
 min = [0.0, 0.0]
 max = [0.3, 0.45]
-)", kernel, boundary), "hydrostatic test scene");
+)",
+                                        kernel, boundary),
+                            "hydrostatic test scene");
 }
 
 struct TankResult {
-  Index crossed = 0;         ///< fluid particles inside or beyond a wall
-  Real worst_layer = 0;      ///< worst |mean p - rho0 g (H - y)| / (rho0 g (H - y)) over layers 2 dx thick
-  Real rms_particle = 0;     ///< rms of the particle relative errors
+  Index crossed = 0;  ///< fluid particles inside or beyond a wall
+  Real worst_layer =
+      0;  ///< worst |mean p - rho0 g (H - y)| / (rho0 g (H - y)) over layers 2 dx thick
+  Real rms_particle = 0;  ///< rms of the particle relative errors
   Real worst_particle = 0;
-  Real rms_speed = 0;        ///< [m/s]
+  Real rms_speed = 0;  ///< [m/s]
   bool mass_exact = false;
 };
 
@@ -58,7 +61,8 @@ TankResult settle_tank(const SceneConfig& cfg, const K& W) {
   const auto& p = sim.particles();
   const auto masses = [&] {  // the multiset of fluid masses: conserved exactly, whatever the order
     std::vector<Real> m;
-    for (Index i = 0; i < p.size(); ++i) if (p.is_fluid(i)) m.push_back(p.m[i]);
+    for (Index i = 0; i < p.size(); ++i)
+      if (p.is_fluid(i)) m.push_back(p.m[i]);
     std::sort(m.begin(), m.end());
     return m;
   };
@@ -88,22 +92,27 @@ TankResult settle_tank(const SceneConfig& cfg, const K& W) {
     sum_exact[k] += p_exact;
   }
   for (int k = 0; k < layers; ++k)
-    if (sum_exact[k] > 0) r.worst_layer = std::max(r.worst_layer, std::abs(sum_p[k] / sum_exact[k] - 1));
+    if (sum_exact[k] > 0)
+      r.worst_layer = std::max(r.worst_layer, std::abs(sum_p[k] / sum_exact[k] - 1));
   r.rms_particle = std::sqrt(sq / counted);
   r.rms_speed = std::sqrt(2 * b1.kinetic / b1.mass[0]);
-  fmt::print("hydrostatic ({}, {}) at t = {} s: worst layer error {:.4f}, particle errors rms {:.4f} worst {:.4f}, "
-             "rms speed {:.2e} m/s, {} particles crossed a wall\n",
-             cfg.numerics.boundary, W.name, sim.time(), r.worst_layer, r.rms_particle, r.worst_particle,
-             r.rms_speed, r.crossed);
+  fmt::print(
+      "hydrostatic ({}, {}) at t = {} s: worst layer error {:.4f}, particle errors rms {:.4f} "
+      "worst {:.4f}, "
+      "rms speed {:.2e} m/s, {} particles crossed a wall\n",
+      cfg.numerics.boundary, W.name, sim.time(), r.worst_layer, r.rms_particle, r.worst_particle,
+      r.rms_speed, r.crossed);
   return r;
 }
 
 }  // namespace
 
-TEST_CASE("hydrostatic tank with dummy-particle walls (Adami et al. 2012)", "[validation][hydrostatic]") {
+TEST_CASE("hydrostatic tank with dummy-particle walls (Adami et al. 2012)",
+          "[validation][hydrostatic]") {
   for (const char* kernel : {"wendland_c2", "cubic_spline"}) {
     const auto cfg = hydrostatic_scene("adami", kernel);
-    const auto r = with_kernel<2>(kernel, cfg.h(), [&](const auto& W) { return settle_tank(cfg, W); });
+    const auto r =
+        with_kernel<2>(kernel, cfg.h(), [&](const auto& W) { return settle_tank(cfg, W); });
     INFO("kernel " << kernel);
     CHECK(r.mass_exact);
     CHECK(r.crossed == 0);
@@ -113,7 +122,8 @@ TEST_CASE("hydrostatic tank with dummy-particle walls (Adami et al. 2012)", "[va
   }
 }
 
-TEST_CASE("hydrostatic tank with dynamic boundary particles holds the water", "[validation][hydrostatic]") {
+TEST_CASE("hydrostatic tank with dynamic boundary particles holds the water",
+          "[validation][hydrostatic]") {
   // DBC keeps the water in and mass exact; its pressure is biased low near the walls
   // (docs/validation.md gives the figure), so only containment is asserted here.
   const auto cfg = hydrostatic_scene("dynamic", "wendland_c2");

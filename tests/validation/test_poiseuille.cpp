@@ -1,13 +1,12 @@
 // Start-up of plane Poiseuille flow (Morris, Fox & Zhu 1997): nu = 1e-6 m^2/s, L = 1 mm,
 // F = 1e-4 m/s^2, periodic in x, no-slip walls. The velocity profile is compared with the
 // analytic series during start-up and at steady state (peak 1.25e-5 m/s).
-#include <sph/kernels/kernels.hpp>
-#include <sph/scene/simulation.hpp>
-
-#include <catch2/catch.hpp>
 #include <fmt/core.h>
 
+#include <catch2/catch.hpp>
 #include <cmath>
+#include <sph/kernels/kernels.hpp>
+#include <sph/scene/simulation.hpp>
 
 using namespace sph;
 
@@ -58,7 +57,9 @@ shape = "tank"
 min = [0.0, 0.0]
 max = [0.0004, 0.001]
 open_top = false
-)", L / 30, op), "Poiseuille test scene");
+)",
+                                        L / 30, op),
+                            "Poiseuille test scene");
 }
 
 /// L2 error of the SPH velocity against the series, relative to the L2 norm of the series.
@@ -86,7 +87,10 @@ void check_channel(const std::string& op) {
   }
   Real umax = 0, vy = 0;
   for (Index i = 0; i < p.size(); ++i)
-    if (p.is_fluid(i)) { umax = std::max(umax, p.v[i][0]); vy = std::max(vy, std::abs(p.v[i][1])); }
+    if (p.is_fluid(i)) {
+      umax = std::max(umax, p.v[i][0]);
+      vy = std::max(vy, std::abs(p.v[i][1]));
+    }
   CHECK(umax == Approx(1.25e-5).epsilon(0.05));
   // The flow stays parallel. The nested strain-rate operator does not damp the odd-even (2 dx)
   // mode, which leaves transverse noise of ~1% of the peak (docs/theory.md); Morris's does.
@@ -95,10 +99,12 @@ void check_channel(const std::string& op) {
 
 }  // namespace
 
-TEST_CASE("Poiseuille start-up with the strain-rate viscous stress (seed eqs. 9-11)", "[validation][poiseuille]") {
+TEST_CASE("Poiseuille start-up with the strain-rate viscous stress (seed eqs. 9-11)",
+          "[validation][poiseuille]") {
   check_channel("strain_rate");
 }
 
-TEST_CASE("Poiseuille start-up with the Morris et al. (1997) laminar operator", "[validation][poiseuille]") {
+TEST_CASE("Poiseuille start-up with the Morris et al. (1997) laminar operator",
+          "[validation][poiseuille]") {
   check_channel("morris");
 }

@@ -1,12 +1,11 @@
 // Results do not depend on the number of threads: a short dam-break run with 1 and 2 threads
 // gives bit-identical particle states (gather loops, no atomics, deterministic sort).
-#include <sph/kernels/kernels.hpp>
-#include <sph/scene/simulation.hpp>
-
-#include <catch2/catch.hpp>
 #include <omp.h>
 
+#include <catch2/catch.hpp>
 #include <cstring>
+#include <sph/kernels/kernels.hpp>
+#include <sph/scene/simulation.hpp>
 
 using namespace sph;
 
@@ -35,9 +34,10 @@ bool same_bytes(const std::vector<T>& a, const std::vector<T>& b) {
 TEST_CASE("1 and 2 threads give identical particle states", "[validation][threads]") {
   const int max_threads = omp_get_max_threads();
   for (const char* visc : {"strain_rate", "morris"}) {
-    const auto cfg = load_scene_config(std::string(SPH_SOURCE_DIR) + "/configs/dam_break.toml",
-                                       {"discretisation.dx=0.01", "numerics.artificial_viscosity=0.01",
-                                        std::string("numerics.viscosity_operator=\"") + visc + "\""});
+    const auto cfg =
+        load_scene_config(std::string(SPH_SOURCE_DIR) + "/configs/dam_break.toml",
+                          {"discretisation.dx=0.01", "numerics.artificial_viscosity=0.01",
+                           std::string("numerics.viscosity_operator=\"") + visc + "\""});
     const State one = run_with_threads(1, cfg, 300);
     const State two = run_with_threads(2, cfg, 300);
     INFO("viscosity operator " << visc);

@@ -1,10 +1,7 @@
 // HDF5 particle snapshots through the HDF5 C API: one dataset per field, root attributes
 // `time` and `step`, written to PATH.tmp and renamed into place once it is on disk.
-#include <sph/io/hdf5_snapshot.hpp>
-
-#include <hdf5.h>
-
 #include <fcntl.h>
+#include <hdf5.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -13,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <set>
+#include <sph/io/hdf5_snapshot.hpp>
 #include <stdexcept>
 #include <utility>
 
@@ -152,8 +150,8 @@ void check_fields(const std::string& path, Index n, const std::vector<FieldView>
   std::set<std::string> seen;
   for (const auto& f : fields) {
     if (f.name.empty() || f.name == "." || f.name.find('/') != std::string::npos) {
-      throw std::invalid_argument("write_snapshot: invalid dataset name '" + f.name +
-                                  "' for '" + path + "'");
+      throw std::invalid_argument("write_snapshot: invalid dataset name '" + f.name + "' for '" +
+                                  path + "'");
     }
     if (!seen.insert(f.name).second) {
       throw std::invalid_argument("write_snapshot: duplicate dataset '" + f.name + "' for '" +
@@ -164,8 +162,8 @@ void check_fields(const std::string& path, Index n, const std::vector<FieldView>
                                   "' has no components (file '" + path + "')");
     }
     if (n > 0 && f.data == nullptr) {
-      throw std::invalid_argument("write_snapshot: dataset '" + f.name +
-                                  "' has no data (file '" + path + "')");
+      throw std::invalid_argument("write_snapshot: dataset '" + f.name + "' has no data (file '" +
+                                  path + "')");
     }
   }
 }
@@ -184,7 +182,8 @@ void write_dataset(hid_t file, const FieldView& f, Index n, const std::string& p
   const hsize_t dims[2] = {static_cast<hsize_t>(n), static_cast<hsize_t>(f.components)};
   const int rank = f.components == 1 ? 1 : 2;
   Space space(H5Screate_simple(rank, dims, nullptr));
-  if (!space.valid()) fail("write_snapshot", path, "cannot create dataspace of dataset '" + f.name + "'");
+  if (!space.valid())
+    fail("write_snapshot", path, "cannot create dataspace of dataset '" + f.name + "'");
 
   const bool is_f64 = f.type == DType::f64;
   const hid_t file_type = is_f64 ? H5T_IEEE_F64LE : H5T_STD_I32LE;
@@ -250,15 +249,13 @@ void read_dataset(hid_t ds, const std::string& name, const std::string& path, Sn
   const std::size_t count = static_cast<std::size_t>(rows * cols);
   if (cls == H5T_FLOAT) {
     std::vector<double> v(count);
-    if (count > 0 &&
-        H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0) {
+    if (count > 0 && H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0) {
       fail("read_snapshot", path, "cannot read dataset '" + name + "'");
     }
     snap.f64[name] = std::move(v);
   } else if (cls == H5T_INTEGER) {
     std::vector<std::int32_t> v(count);
-    if (count > 0 &&
-        H5Dread(ds, H5T_NATIVE_INT32, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0) {
+    if (count > 0 && H5Dread(ds, H5T_NATIVE_INT32, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0) {
       fail("read_snapshot", path, "cannot read dataset '" + name + "'");
     }
     snap.i32[name] = std::move(v);
@@ -312,8 +309,8 @@ Snapshot read_snapshot(const std::string& path) {
   if (H5Gget_info(file.get(), &info) < 0) fail("read_snapshot", path, "cannot list root group");
   bool first = true;
   for (hsize_t i = 0; i < info.nlinks; ++i) {
-    const ssize_t len = H5Lget_name_by_idx(file.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i,
-                                           nullptr, 0, H5P_DEFAULT);
+    const ssize_t len =
+        H5Lget_name_by_idx(file.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
     if (len < 0) fail("read_snapshot", path, "cannot get name of link " + std::to_string(i));
     std::string name(static_cast<std::size_t>(len), '\0');
     if (H5Lget_name_by_idx(file.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i, name.data(),

@@ -1,6 +1,4 @@
 // Plain-text run outputs: CSV time series, the flat JSON run record, atomic text files.
-#include <sph/io/text_output.hpp>
-
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -10,6 +8,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <sph/io/text_output.hpp>
 #include <stdexcept>
 #include <system_error>
 
@@ -175,13 +174,27 @@ std::string json_quote(const std::string& s) {
   for (const char ch : s) {
     const auto c = static_cast<unsigned char>(ch);
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\b': out += "\\b"; break;
-      case '\f': out += "\\f"; break;
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      case '\t': out += "\\t"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\b':
+        out += "\\b";
+        break;
+      case '\f':
+        out += "\\f";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
       default:
         if (c < 0x20 || c == 0x7f) {
           char buf[8];
@@ -200,8 +213,8 @@ JsonObject& JsonObject::set_raw(const std::string& key, const std::string& json)
   if (json.find_first_not_of(" \t\r\n") == std::string::npos) {
     throw std::invalid_argument("JSON key '" + key + "': empty raw value");
   }
-  auto it = std::find_if(items_.begin(), items_.end(),
-                         [&](const auto& kv) { return kv.first == key; });
+  auto it =
+      std::find_if(items_.begin(), items_.end(), [&](const auto& kv) { return kv.first == key; });
   if (it != items_.end()) {
     it->second = json;
   } else {

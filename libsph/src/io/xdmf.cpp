@@ -1,12 +1,10 @@
 // XDMF 3 temporal collection over the HDF5 snapshots, rewritten atomically after every add().
-#include <sph/io/xdmf.hpp>
-
-#include <sph/io/text_output.hpp>
-
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
+#include <sph/io/text_output.hpp>
+#include <sph/io/xdmf.hpp>
 #include <stdexcept>
 #include <utility>
 
@@ -19,12 +17,23 @@ std::string xml_escape(const std::string& s) {
   out.reserve(s.size());
   for (char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -65,8 +74,8 @@ void XdmfSeries::add(const std::string& h5_file, double time, Index n,
   if (!std::isfinite(time)) {
     throw std::invalid_argument("XDMF '" + path_ + "': non-finite time for '" + h5_file + "'");
   }
-  const auto x = std::find_if(fields.begin(), fields.end(),
-                              [](const FieldView& f) { return f.name == "x"; });
+  const auto x =
+      std::find_if(fields.begin(), fields.end(), [](const FieldView& f) { return f.name == "x"; });
   if (x == fields.end() || x->components != 2 || x->type != DType::f64) {
     throw std::invalid_argument("XDMF '" + path_ + "': snapshot '" + h5_file +
                                 "' needs an f64 field \"x\" with 2 components");
@@ -74,8 +83,7 @@ void XdmfSeries::add(const std::string& h5_file, double time, Index n,
   Entry e{h5_file, time, n, {}, {}};
   for (const auto& f : fields) {
     if (f.components < 1) {
-      throw std::invalid_argument("XDMF '" + path_ + "': field '" + f.name +
-                                  "' has no components");
+      throw std::invalid_argument("XDMF '" + path_ + "': field '" + f.name + "' has no components");
     }
     e.fields.emplace_back(f.name, f.components);
     e.types.push_back(f.type);

@@ -1,8 +1,7 @@
 // Scene filling: particles on a dx lattice from the validated SceneConfig.
-#include <sph/scene/builder.hpp>
-
 #include <cmath>
 #include <limits>
+#include <sph/scene/builder.hpp>
 #include <stdexcept>
 
 namespace sph {
@@ -19,7 +18,6 @@ DensityDiffusion diffusion_of(const std::string& s) {
 int lattice_count(Real lo, Real hi, Real dx) {
   return std::max(0, static_cast<int>(std::floor((hi - lo) / dx + 1e-9)));
 }
-
 
 }  // namespace
 
@@ -55,7 +53,8 @@ void fill_particles(const SceneConfig& cfg, const Model<2>& model, Particles<2>&
     const int ph = cfg.phase_index(b.phase);
     if (ph < 0) throw std::invalid_argument("block phase '" + b.phase + "' is not defined");
     const Tait& eos = model.eos[ph];
-    const int nx = lattice_count(b.min[0], b.max[0], dx), ny = lattice_count(b.min[1], b.max[1], dx);
+    const int nx = lattice_count(b.min[0], b.max[0], dx),
+              ny = lattice_count(b.min[1], b.max[1], dx);
     for (int ky = 0; ky < ny; ++ky)
       for (int kx = 0; kx < nx; ++kx) {
         const Vec2 x(b.min[0] + (kx + 0.5) * dx, b.min[1] + (ky + 0.5) * dx);
@@ -71,16 +70,21 @@ void fill_particles(const SceneConfig& cfg, const Model<2>& model, Particles<2>&
   const Real rho_w = model.eos[wall_phase].rho0;
   // Wall geometry for the no-slip extrapolation: the unit normal of the nearest wall surface
   // (pointing into the fluid) and the particle's depth behind it.
-  auto add_wall = [&](const Vec2& x, const Vec2& v, std::int32_t g, const Vec2& normal, Real depth) {
+  auto add_wall = [&](const Vec2& x, const Vec2& v, std::int32_t g, const Vec2& normal,
+                      Real depth) {
     p.push_back(x, v, rho_w, rho_w * area, wall_phase, Kind::wall, g);
-    if (p.has_wall_velocity()) { p.wall_normal.back() = normal; p.wall_depth.back() = depth; }
+    if (p.has_wall_velocity()) {
+      p.wall_normal.back() = normal;
+      p.wall_depth.back() = depth;
+    }
   };
   // Inside a solid rectangle: the nearest face is the surface.
   auto solid_surface = [](const Vec2& x, const Vec2& lo, const Vec2& hi, Vec2& n, Real& d) {
     const Real dist[4] = {x[0] - lo[0], hi[0] - x[0], x[1] - lo[1], hi[1] - x[1]};
     const Vec2 normal[4] = {Vec2(-1, 0), Vec2(1, 0), Vec2(0, -1), Vec2(0, 1)};
     int k = 0;
-    for (int q = 1; q < 4; ++q) if (dist[q] < dist[k]) k = q;
+    for (int q = 1; q < 4; ++q)
+      if (dist[q] < dist[k]) k = q;
     n = normal[k];
     d = dist[k];
   };
@@ -88,10 +92,10 @@ void fill_particles(const SceneConfig& cfg, const Model<2>& model, Particles<2>&
   Real d;
   for (const auto& w : cfg.walls) {
     if (w.shape == "rectangle") {
-      const int nx = lattice_count(w.min[0], w.max[0], dx), ny = lattice_count(w.min[1], w.max[1], dx);
+      const int nx = lattice_count(w.min[0], w.max[0], dx),
+                ny = lattice_count(w.min[1], w.max[1], dx);
       for (int ky = 0; ky < ny; ++ky)
-        for (int kx = 0; kx < nx; ++kx)
-        {
+        for (int kx = 0; kx < nx; ++kx) {
           const Vec2 x(w.min[0] + (kx + 0.5) * dx, w.min[1] + (ky + 0.5) * dx);
           solid_surface(x, w.min, w.max, n, d);
           add_wall(x, w.velocity, group, n, d);
@@ -119,10 +123,10 @@ void fill_particles(const SceneConfig& cfg, const Model<2>& model, Particles<2>&
     ++group;
   }
   for (const auto& g : cfg.gates) {
-    const int nx = lattice_count(g.min[0], g.max[0], dx), ny = lattice_count(g.min[1], g.max[1], dx);
+    const int nx = lattice_count(g.min[0], g.max[0], dx),
+              ny = lattice_count(g.min[1], g.max[1], dx);
     for (int ky = 0; ky < ny; ++ky)
-      for (int kx = 0; kx < nx; ++kx)
-      {
+      for (int kx = 0; kx < nx; ++kx) {
         const Vec2 x(g.min[0] + (kx + 0.5) * dx, g.min[1] + (ky + 0.5) * dx);
         solid_surface(x, g.min, g.max, n, d);
         add_wall(x, Vec2::Zero(), group, n, d);

@@ -1,5 +1,12 @@
 // The run driver: steps a scene to its end time, writing snapshots, the XDMF index, the time
 // series and run.json, with a progress line on long runs.
+#include <fmt/core.h>
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <limits>
 #include <sph/diag/conservation.hpp>
 #include <sph/diag/front.hpp>
 #include <sph/io/hdf5_snapshot.hpp>
@@ -8,14 +15,6 @@
 #include <sph/kernels/kernels.hpp>
 #include <sph/scene/run.hpp>
 #include <sph/scene/simulation.hpp>
-
-#include <fmt/core.h>
-#include <omp.h>
-
-#include <chrono>
-#include <cmath>
-#include <filesystem>
-#include <limits>
 #include <stdexcept>
 
 namespace sph {
@@ -26,10 +25,12 @@ void prepare_output_dir(const std::string& dir, bool overwrite) {
   if (dir.empty()) throw std::runtime_error("no output folder given (--output DIR)");
   std::error_code ec;
   if (fs::exists(dir, ec)) {
-    if (!fs::is_directory(dir, ec)) throw std::runtime_error("output path '" + dir + "' is not a folder");
+    if (!fs::is_directory(dir, ec))
+      throw std::runtime_error("output path '" + dir + "' is not a folder");
     if (!fs::is_empty(dir, ec) && !overwrite)
-      throw std::runtime_error("output folder '" + dir +
-                               "' is not empty: pass --overwrite to replace its run, or choose another");
+      throw std::runtime_error(
+          "output folder '" + dir +
+          "' is not empty: pass --overwrite to replace its run, or choose another");
   }
   fs::create_directories(dir, ec);
   if (ec) throw std::runtime_error("cannot create output folder '" + dir + "': " + ec.message());
@@ -61,11 +62,12 @@ RunSummary run_with(const SceneConfig& cfg, const RunOptions& opt, const K& kern
   run.write((dir / "run.json").string());
 
   // Time series: one row per `timeseries_interval` of simulated time (0: every step).
-  std::vector<std::string> cols = {"time_s", "step", "dt_s", "dt_limit", "particles", "fluid_particles"};
+  std::vector<std::string> cols = {"time_s",   "step",      "dt_s",
+                                   "dt_limit", "particles", "fluid_particles"};
   for (const auto& ph : cfg.phases) cols.push_back("mass_" + ph.name + "_kg_per_m");
-  for (const char* c : {"momentum_x_kg_per_s", "momentum_y_kg_per_s", "kinetic_energy_J_per_m",
-                        "potential_energy_J_per_m", "max_speed_m_per_s", "rho_min_kg_per_m3",
-                        "rho_max_kg_per_m3"})
+  for (const char* c :
+       {"momentum_x_kg_per_s", "momentum_y_kg_per_s", "kinetic_energy_J_per_m",
+        "potential_energy_J_per_m", "max_speed_m_per_s", "rho_min_kg_per_m3", "rho_max_kg_per_m3"})
     cols.push_back(c);
   if (cfg.diagnostics.front) cols.push_back("front_x_m");
   io::CsvWriter ts((dir / "timeseries.csv").string(), cols);
@@ -73,13 +75,16 @@ RunSummary run_with(const SceneConfig& cfg, const RunOptions& opt, const K& kern
   const Real front_bin = cfg.diagnostics.front_bin * cfg.discretisation.dx;
   auto write_row = [&] {
     const auto b = fluid_budget(p, cfg.phases.size(), sim.model().gravity);
-    std::vector<std::string> row = {fmt::format("{:.9g}", sim.time()), fmt::format("{}", sim.steps()),
-                                    fmt::format("{:.6g}", sim.last_dt()), to_string(sim.last_limit()),
-                                    fmt::format("{}", p.size()), fmt::format("{}", b.fluid)};
+    std::vector<std::string> row = {
+        fmt::format("{:.9g}", sim.time()),    fmt::format("{}", sim.steps()),
+        fmt::format("{:.6g}", sim.last_dt()), to_string(sim.last_limit()),
+        fmt::format("{}", p.size()),          fmt::format("{}", b.fluid)};
     for (Real m : b.mass) row.push_back(fmt::format("{:.12g}", m));
-    for (Real v : {b.momentum[0], b.momentum[1], b.kinetic, b.potential, b.max_speed, b.rho_min, b.rho_max})
+    for (Real v :
+         {b.momentum[0], b.momentum[1], b.kinetic, b.potential, b.max_speed, b.rho_min, b.rho_max})
       row.push_back(fmt::format("{:.9g}", v));
-    if (cfg.diagnostics.front) row.push_back(fmt::format("{:.6g}", front_position(p, front_start, front_bin)));
+    if (cfg.diagnostics.front)
+      row.push_back(fmt::format("{:.6g}", front_position(p, front_start, front_bin)));
     ts.row_text(row);
   };
 
@@ -120,13 +125,17 @@ RunSummary run_with(const SceneConfig& cfg, const RunOptions& opt, const K& kern
       while (next_out <= sim.time() + 1e-12) next_out += cfg.time.output_interval;
     }
     const auto now = clock::now();
-    if (opt.progress && std::chrono::duration<double>(now - last_progress).count() >= cfg.time.progress_interval) {
+    if (opt.progress &&
+        std::chrono::duration<double>(now - last_progress).count() >= cfg.time.progress_interval) {
       last_progress = now;
       const double el = std::chrono::duration<double>(now - t_loop0).count();
       const double frac = (sim.time() - cfg.time.start) / (t_end - cfg.time.start);
-      fmt::print(stderr, "  t = {:.4f} s of {:.4f} s ({:4.1f}%)  step {}  dt = {:.2e} s ({})  {:.0f} steps/s  ETA {}\n",
-                 sim.time(), t_end, 100 * frac, sim.steps(), sim.last_dt(), to_string(sim.last_limit()),
-                 sim.steps() / el, format_duration(el * (1 - frac) / std::max(frac, 1e-9)));
+      fmt::print(stderr,
+                 "  t = {:.4f} s of {:.4f} s ({:4.1f}%)  step {}  dt = {:.2e} s ({})  {:.0f} "
+                 "steps/s  ETA {}\n",
+                 sim.time(), t_end, 100 * frac, sim.steps(), sim.last_dt(),
+                 to_string(sim.last_limit()), sim.steps() / el,
+                 format_duration(el * (1 - frac) / std::max(frac, 1e-9)));
     }
   }
   if (last_snapshot_time != sim.time()) write_snapshot();  // the final state is always on disk

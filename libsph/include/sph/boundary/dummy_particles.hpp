@@ -5,7 +5,8 @@
 /// terms only. Adami's ghost velocity 2 v_w - v~ (v~ = sum_f v_f W_wf / sum_f W_wf) mirrors the
 /// smoothed fluid velocity at every wall depth; we extrapolate it linearly to the particle's
 /// depth d_w behind the wall surface instead (as Morris et al. 1997 do):
-///   v_ghost = v_w - (v~ - v_w) d_w / d~,   d~ = sum_f W_wf (distance of f from the surface) / sum_f W_wf,
+///   v_ghost = v_w - (v~ - v_w) d_w / d~,   d~ = sum_f W_wf (distance of f from the surface) /
+///   sum_f W_wf,
 /// with d~ >= dx/2, so that the velocity vanishes on the wall surface (docs/theory.md).
 /// Walls move at their prescribed velocity (a_w = 0). Negative wall pressures are clipped at 0 so
 /// that fluid leaving a wall is not sucked back (documented in docs/theory.md).
@@ -17,7 +18,7 @@ namespace sph {
 template <int D, class K>
 void dummy_wall_state(const CellGrid<D>& grid, Particles<D>& p, const K& W, const Model<D>& model) {
   const Index n = p.size();
-  #pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
     if (p.is_fluid(i)) continue;
     Real sw = 0, spw = 0, sd = 0;

@@ -10,7 +10,9 @@ class ConfigError : public std::runtime_error {
  public:
   ConfigError(std::string file, std::string key, std::string message, int line = 0)
       : std::runtime_error(format(file, key, message, line)),
-        file_(std::move(file)), key_(std::move(key)), line_(line) {}
+        file_(std::move(file)),
+        key_(std::move(key)),
+        line_(line) {}
   const std::string& file() const noexcept { return file_; }
   const std::string& key() const noexcept { return key_; }
   int line() const noexcept { return line_; }

@@ -12,8 +12,8 @@
 
 namespace sph {
 
-using Real = double;           ///< all physics in double precision
-using Index = std::int32_t;    ///< particle index (2^31 particles is far beyond a shared-memory run)
+using Real = double;         ///< all physics in double precision
+using Index = std::int32_t;  ///< particle index (2^31 particles is far beyond a shared-memory run)
 template <int D>
 using Vec = Eigen::Matrix<Real, D, 1>;  ///< a point or vector in D dimensions [m, m/s, ...]
 template <int D>

@@ -2,22 +2,21 @@
 /// Global budgets of the fluid particles: mass per phase, momentum, kinetic and potential energy,
 /// speed and density extremes. Sums in index order (serial), so they are reproducible bit for bit.
 /// In 2D every extensive quantity is per metre of width.
-#include <sph/particles/particles.hpp>
-
 #include <algorithm>
 #include <limits>
+#include <sph/particles/particles.hpp>
 #include <vector>
 
 namespace sph {
 
 template <int D>
 struct Budget {
-  Index fluid = 0;                ///< fluid particle count
-  std::vector<Real> mass;         ///< per phase [kg (/m in 2D)]
-  Vec<D> momentum = Vec<D>::Zero();  ///< [kg m/s (/m)]
-  Real kinetic = 0;               ///< [J (/m)]
-  Real potential = 0;             ///< -sum m g.x [J (/m)]
-  Real max_speed = 0;             ///< [m/s]
+  Index fluid = 0;                                                    ///< fluid particle count
+  std::vector<Real> mass;                                             ///< per phase [kg (/m in 2D)]
+  Vec<D> momentum = Vec<D>::Zero();                                   ///< [kg m/s (/m)]
+  Real kinetic = 0;                                                   ///< [J (/m)]
+  Real potential = 0;                                                 ///< -sum m g.x [J (/m)]
+  Real max_speed = 0;                                                 ///< [m/s]
   Real rho_min = std::numeric_limits<Real>::infinity(), rho_max = 0;  ///< [kg/m^3]
 };
 

@@ -3,9 +3,8 @@
 /// `bin` m starting at x_start, the back wall); the front is the right edge of the contiguous run
 /// of occupied bins that starts at x_start. A droplet separated from the body by an empty bin
 /// is ignored. Returns x_start if the first bin is empty.
-#include <sph/particles/particles.hpp>
-
 #include <cmath>
+#include <sph/particles/particles.hpp>
 #include <vector>
 
 namespace sph {

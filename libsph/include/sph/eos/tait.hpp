@@ -1,15 +1,14 @@
 #pragma once
 /// Tait equation of state (Batchelor 1967; Monaghan 1994), seed eq. 8:
 /// p = B ((rho / rho0)^gamma - 1), B = c0^2 rho0 / gamma, gamma = 7.
-#include <sph/core/types.hpp>
-
 #include <cmath>
+#include <sph/core/types.hpp>
 
 namespace sph {
 
 struct Tait {
-  Real rho0;   ///< reference density [kg/m^3]
-  Real c0;     ///< speed of sound at rho0 [m/s]
+  Real rho0;  ///< reference density [kg/m^3]
+  Real c0;    ///< speed of sound at rho0 [m/s]
   Real gamma = 7;
   Real B = c0 * c0 * rho0 / gamma;  ///< stiffness [Pa]
 
@@ -19,7 +18,10 @@ struct Tait {
   /// p(rho) [Pa]
   Real pressure(Real rho) const noexcept {
     const Real s = rho / rho0;
-    if (gamma == 7) { const Real s2 = s * s, s3 = s2 * s; return B * (s3 * s3 * s - 1); }
+    if (gamma == 7) {
+      const Real s2 = s * s, s3 = s2 * s;
+      return B * (s3 * s3 * s - 1);
+    }
     return B * (std::pow(s, gamma) - 1);
   }
   /// rho(p) [kg/m^3], the inverse; p must exceed -B.

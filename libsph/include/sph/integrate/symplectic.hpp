@@ -13,14 +13,18 @@ namespace sph {
 template <int D>
 void save_state(Particles<D>& p) {
   const Index n = p.size();
-  #pragma omp parallel for schedule(static)
-  for (Index i = 0; i < n; ++i) { p.x0[i] = p.x[i]; p.v0[i] = p.v[i]; p.rho0[i] = p.rho[i]; }
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    p.x0[i] = p.x[i];
+    p.v0[i] = p.v[i];
+    p.rho0[i] = p.rho[i];
+  }
 }
 
 template <int D>
 void predict(Particles<D>& p, Real half_dt, bool wall_density) {
   const Index n = p.size();
-  #pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
     p.x[i] = p.x0[i] + half_dt * p.v0[i];
     if (p.is_fluid(i)) {
@@ -35,7 +39,7 @@ void predict(Particles<D>& p, Real half_dt, bool wall_density) {
 template <int D>
 void correct(Particles<D>& p, Real dt, bool wall_density) {
   const Index n = p.size();
-  #pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
     if (p.is_fluid(i)) {
       p.v[i] = p.v0[i] + dt * p.a[i];
@@ -52,11 +56,13 @@ void correct(Particles<D>& p, Real dt, bool wall_density) {
 template <int D>
 void wrap_periodic_x(Particles<D>& p, Real lo, Real period) {
   const Index n = p.size();
-  #pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
     Real& x = p.x[i][0];
-    if (x < lo) x += period;
-    else if (x >= lo + period) x -= period;
+    if (x < lo)
+      x += period;
+    else if (x >= lo + period)
+      x -= period;
   }
 }
 

@@ -2,18 +2,17 @@
 /// Adaptive time step: the smallest of the acoustic CFL, force and viscous limits
 /// (Monaghan 1992; Morris et al. 1997), and which one it was.
 ///   dt_cfl = C_cfl h / (c_max + |v|_max),  dt_f = C_f sqrt(h / |a|_max),  dt_v = C_v h^2 / nu_max
-#include <sph/core/model.hpp>
-#include <sph/particles/particles.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sph/core/model.hpp>
+#include <sph/particles/particles.hpp>
 
 namespace sph {
 
 struct TimeStepControl {
   bool fixed = false;
-  Real dt_fixed = 1e-5;        ///< [s]
+  Real dt_fixed = 1e-5;                           ///< [s]
   Real cfl = 0.2, force = 0.25, viscous = 0.125;  ///< [-]
 };
 
@@ -29,7 +28,7 @@ StepLimit next_time_step(const Particles<D>& p, const Model<D>& model, const Tim
   if (c.fixed) return {c.dt_fixed, DtLimit::fixed};
   Real v2 = 0, a2 = 0, cmax = 0;
   const Index n = p.size();
-  #pragma omp parallel for schedule(static) reduction(max : v2, a2, cmax)
+#pragma omp parallel for schedule(static) reduction(max : v2, a2, cmax)
   for (Index i = 0; i < n; ++i) {
     if (!p.is_fluid(i)) continue;
     v2 = std::max(v2, p.v[i].squaredNorm());
@@ -40,7 +39,8 @@ StepLimit next_time_step(const Particles<D>& p, const Model<D>& model, const Tim
   }
   const Real inf = std::numeric_limits<Real>::infinity();
   Real nu = 0;
-  for (std::size_t k = 0; k < model.mu.size(); ++k) nu = std::max(nu, model.mu[k] / model.eos[k].rho0);
+  for (std::size_t k = 0; k < model.mu.size(); ++k)
+    nu = std::max(nu, model.mu[k] / model.eos[k].rho0);
   StepLimit s{c.cfl * model.h / (cmax + std::sqrt(v2)), DtLimit::cfl};
   const Real dtf = a2 > 0 ? c.force * std::sqrt(model.h / std::sqrt(a2)) : inf;
   if (dtf < s.dt) s = {dtf, DtLimit::force};

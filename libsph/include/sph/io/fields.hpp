@@ -1,8 +1,7 @@
 #pragma once
 /// A typed, read-only view of one particle field, as the field registry hands it to writers.
-#include <sph/core/types.hpp>
-
 #include <cstdint>
+#include <sph/core/types.hpp>
 #include <string>
 #include <vector>
 

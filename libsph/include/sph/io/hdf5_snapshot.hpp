@@ -1,8 +1,7 @@
 #pragma once
 /// HDF5 particle snapshots (C API behind this plain interface) and their reader.
-#include <sph/io/fields.hpp>
-
 #include <map>
+#include <sph/io/fields.hpp>
 #include <string>
 #include <vector>
 

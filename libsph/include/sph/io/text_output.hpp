@@ -34,7 +34,9 @@ class JsonObject {
   JsonObject& set(const std::string& key, int value) { return set(key, static_cast<long>(value)); }
   JsonObject& set(const std::string& key, bool value);
   JsonObject& set(const std::string& key, const std::string& value);
-  JsonObject& set(const std::string& key, const char* value) { return set(key, std::string(value)); }
+  JsonObject& set(const std::string& key, const char* value) {
+    return set(key, std::string(value));
+  }
   JsonObject& set_raw(const std::string& key, const std::string& json);
   std::string str() const;  ///< pretty-printed, two-space indent, keys in insertion order
   /// Writes str() to PATH.tmp and renames it to PATH. Throws std::runtime_error on failure.

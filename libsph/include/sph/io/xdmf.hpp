@@ -1,7 +1,6 @@
 #pragma once
 /// XDMF index of a run's HDF5 snapshots, so ParaView opens the whole run as one time series.
 #include <sph/io/fields.hpp>
-
 #include <string>
 #include <vector>
 

@@ -2,9 +2,8 @@
 /// Cubic B-spline (M4) kernel of Monaghan & Lattanzio (1985), as written in the seed paper's eq. 3:
 /// W(q) = alpha_d { 2/3 - q^2 + q^3/2 (0 <= q < 1); (2 - q)^3 / 6 (1 <= q < 2); 0 }, q = r / h,
 /// alpha_d = 1/h (1D), 15/(7 pi h^2) (2D), 3/(2 pi h^3) (3D). Support radius 2h.
-#include <sph/core/types.hpp>
-
 #include <numbers>
+#include <sph/core/types.hpp>
 
 namespace sph {
 
@@ -14,17 +13,20 @@ struct CubicSpline {
   static constexpr const char* name = "cubic_spline";
   static constexpr Real support_factor = 2.0;  ///< support radius / h
 
-  Real h;       ///< smoothing length [m]
-  Real alpha;   ///< normalisation [1/m^D]
+  Real h;      ///< smoothing length [m]
+  Real alpha;  ///< normalisation [1/m^D]
   Real inv_h;
 
   explicit CubicSpline(Real h_) : h(h_), alpha(norm(h_)), inv_h(1 / h_) {}
 
   static constexpr Real norm(Real h) {
     constexpr Real pi = std::numbers::pi_v<Real>;
-    if constexpr (D == 1) return 1 / h;
-    else if constexpr (D == 2) return 15 / (7 * pi * h * h);
-    else return 3 / (2 * pi * h * h * h);
+    if constexpr (D == 1)
+      return 1 / h;
+    else if constexpr (D == 2)
+      return 15 / (7 * pi * h * h);
+    else
+      return 3 / (2 * pi * h * h * h);
   }
   Real support() const noexcept { return support_factor * h; }
 
@@ -32,7 +34,10 @@ struct CubicSpline {
   Real w(Real r) const noexcept {
     const Real q = r * inv_h;
     if (q < 1) return alpha * (Real(2) / 3 - q * q + Real(0.5) * q * q * q);
-    if (q < 2) { const Real s = 2 - q; return alpha * s * s * s / 6; }
+    if (q < 2) {
+      const Real s = 2 - q;
+      return alpha * s * s * s / 6;
+    }
     return 0;
   }
   /// F(r) = (dW/dr) / r, so that grad_i W_ij = F(r) x_ij with x_ij = x_i - x_j. Finite at r = 0.
@@ -40,7 +45,10 @@ struct CubicSpline {
     const Real q = r * inv_h;
     const Real a = alpha * inv_h * inv_h;
     if (q < 1) return a * (Real(-2) + Real(1.5) * q);
-    if (q < 2) { const Real s = 2 - q; return -a * Real(0.5) * s * s / q; }
+    if (q < 2) {
+      const Real s = 2 - q;
+      return -a * Real(0.5) * s * s / q;
+    }
     return 0;
   }
   Vec<D> grad(const Vec<D>& xij, Real r) const noexcept { return grad_factor(r) * xij; }

@@ -2,7 +2,6 @@
 /// The kernels by name, and the one place a scene's kernel name becomes a type.
 #include <sph/kernels/cubic_spline.hpp>
 #include <sph/kernels/wendland_c2.hpp>
-
 #include <stdexcept>
 #include <string>
 

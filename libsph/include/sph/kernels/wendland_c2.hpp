@@ -1,9 +1,9 @@
 #pragma once
 /// Wendland C2 kernel (Wendland 1995; Dehnen & Aly 2012), support 2h:
-/// W(q) = alpha_d (1 - q/2)^4 (2q + 1), q = r / h <= 2, alpha_2 = 7/(4 pi h^2), alpha_3 = 21/(16 pi h^3).
-#include <sph/core/types.hpp>
-
+/// W(q) = alpha_d (1 - q/2)^4 (2q + 1), q = r / h <= 2, alpha_2 = 7/(4 pi h^2), alpha_3 = 21/(16 pi
+/// h^3).
 #include <numbers>
+#include <sph/core/types.hpp>
 
 namespace sph {
 
@@ -19,8 +19,10 @@ struct WendlandC2 {
 
   static constexpr Real norm(Real h) {
     constexpr Real pi = std::numbers::pi_v<Real>;
-    if constexpr (D == 2) return 7 / (4 * pi * h * h);
-    else return 21 / (16 * pi * h * h * h);
+    if constexpr (D == 2)
+      return 7 / (4 * pi * h * h);
+    else
+      return 21 / (16 * pi * h * h * h);
   }
   Real support() const noexcept { return support_factor * h; }
 

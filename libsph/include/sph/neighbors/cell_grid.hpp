@@ -3,14 +3,13 @@
 /// re-orders them (every registered field, through the FieldRegistry) along the Morton curve of
 /// their cells with a stable counting sort, and records each cell's contiguous particle range.
 /// for_each_neighbor is the only way physics sees neighbours. Optional periodicity in x.
-#include <sph/core/types.hpp>
-#include <sph/neighbors/morton.hpp>
-#include <sph/particles/particles.hpp>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <numeric>
+#include <sph/core/types.hpp>
+#include <sph/neighbors/morton.hpp>
+#include <sph/particles/particles.hpp>
 #include <stdexcept>
 #include <vector>
 
@@ -30,7 +29,8 @@ class CellGrid {
       if (!(len > 0)) throw std::invalid_argument("CellGrid: empty box");
       // A periodic direction must be tiled exactly: cells a little wider than the support.
       const bool wraps = d == 0 && periodic_;
-      n_[d] = std::max(1, static_cast<int>(wraps ? std::floor(len / support) : std::ceil(len / support)));
+      n_[d] = std::max(
+          1, static_cast<int>(wraps ? std::floor(len / support) : std::ceil(len / support)));
       cs_[d] = (d == 0 && periodic_) ? len / n_[d] : support;
       inv_cs_[d] = 1 / cs_[d];
       total *= n_[d];
@@ -60,7 +60,7 @@ class CellGrid {
     const Index n = static_cast<Index>(x.size());
     cell_.resize(n);
     key_.resize(n);
-    #pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static)
     for (Index i = 0; i < n; ++i) {
       cell_[i] = cell_of(x[i]);
       key_[i] = rank_[cell_[i]];
@@ -79,7 +79,7 @@ class CellGrid {
     const Index n = p.size();
     p.permute(order_);
     sorted_cell_.resize(n);
-    #pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static)
     for (Index k = 0; k < n; ++k) sorted_cell_[k] = cell_[order_[k]];
     cell_.swap(sorted_cell_);
   }
@@ -132,7 +132,10 @@ class CellGrid {
 
   std::array<int, D> coords(Index c) const noexcept {
     std::array<int, D> a{};
-    for (int d = 0; d < D; ++d) { a[d] = c % n_[d]; c /= n_[d]; }
+    for (int d = 0; d < D; ++d) {
+      a[d] = c % n_[d];
+      c /= n_[d];
+    }
     return a;
   }
   Index cell_of(const Vec<D>& x) const noexcept {
@@ -140,8 +143,8 @@ class CellGrid {
     for (int d = 0; d < D; ++d) {
       Real s = (x[d] - lo_[d]) * inv_cs_[d];
       if (!(s == s)) s = 0;  // NaN positions go to cell 0 (the run's checks report them)
-      const int k = std::clamp(static_cast<int>(std::floor(std::clamp(s, Real(-1), Real(n_[d])))), 0,
-                               n_[d] - 1);
+      const int k = std::clamp(static_cast<int>(std::floor(std::clamp(s, Real(-1), Real(n_[d])))),
+                               0, n_[d] - 1);
       c += k * stride;
       stride *= n_[d];
     }
@@ -152,13 +155,18 @@ class CellGrid {
     if (cx >= 0 && cx < n_[0]) return true;
     if (!periodic_) return false;
     // The image of j is x_j - shift: one period to the left (cx < 0) or right (cx >= n).
-    if (cx < 0) { cx += n_[0]; shift = period_; }
-    else { cx -= n_[0]; shift = -period_; }
+    if (cx < 0) {
+      cx += n_[0];
+      shift = period_;
+    } else {
+      cx -= n_[0];
+      shift = -period_;
+    }
     return true;
   }
   template <class F>
-  SPH_INLINE void visit_cell(const std::vector<Vec<D>>& x, Index i, const Vec<D>& xi, Real shift, Index cell,
-                  F& f) const {
+  SPH_INLINE void visit_cell(const std::vector<Vec<D>>& x, Index i, const Vec<D>& xi, Real shift,
+                             Index cell, F& f) const {
     const Index r = rank_[cell];
     const Index end = start_[r + 1];
     // x_i - (x_j - shift): the shift is applied once per cell, never as a partial write of x_ij
@@ -177,8 +185,8 @@ class CellGrid {
   std::array<Real, D> cs_{}, inv_cs_{};
   Real support_, support2_, period_ = 0;
   bool periodic_;
-  std::vector<Index> rank_;    // linear cell -> Morton rank
-  std::vector<Index> start_;   // Morton rank -> first particle; size cells + 1
+  std::vector<Index> rank_;   // linear cell -> Morton rank
+  std::vector<Index> start_;  // Morton rank -> first particle; size cells + 1
   std::vector<Index> cell_, key_, order_, fill_, sorted_cell_;
 };
 

@@ -27,7 +27,8 @@ inline std::uint64_t spread_bits_3(std::uint32_t v) noexcept {  // 21 bits -> ev
 
 template <int D>
 std::uint64_t morton_key(const std::array<int, D>& c) noexcept {
-  if constexpr (D == 1) return static_cast<std::uint64_t>(c[0]);
+  if constexpr (D == 1)
+    return static_cast<std::uint64_t>(c[0]);
   else if constexpr (D == 2)
     return spread_bits_2(static_cast<std::uint32_t>(c[0])) |
            (spread_bits_2(static_cast<std::uint32_t>(c[1])) << 1);

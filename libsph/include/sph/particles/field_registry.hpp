@@ -2,12 +2,11 @@
 /// The one place that knows every particle field: sorting permutes, removal compacts and output
 /// writes each registered field, so no module ever re-orders its own arrays.
 /// Names are for output and restart only; physics code uses the typed members of Particles.
-#include <sph/core/types.hpp>
-#include <sph/io/fields.hpp>
-
 #include <algorithm>
 #include <functional>
 #include <memory>
+#include <sph/core/types.hpp>
+#include <sph/io/fields.hpp>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -30,7 +29,7 @@ class FieldRegistry {
     e.permute = [&field, buffer](const std::vector<Index>& order) {
       buffer->resize(order.size());
       const Index n = static_cast<Index>(order.size());
-      #pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static)
       for (Index k = 0; k < n; ++k) (*buffer)[k] = field[order[k]];
       field.swap(*buffer);
     };
@@ -60,7 +59,8 @@ class FieldRegistry {
     return n;
   }
   bool has(const std::string& name) const {
-    return std::any_of(entries_.begin(), entries_.end(), [&](const Entry& e) { return e.name == name; });
+    return std::any_of(entries_.begin(), entries_.end(),
+                       [&](const Entry& e) { return e.name == name; });
   }
 
  private:

@@ -1,10 +1,9 @@
 #pragma once
 /// Structure-of-arrays particle storage. Every field is a contiguous std::vector registered once
 /// in a FieldRegistry; optional fields are registered (and sized) only when a scene enables them.
-#include <sph/particles/field_registry.hpp>
-
 #include <cstdint>
 #include <numeric>
+#include <sph/particles/field_registry.hpp>
 #include <vector>
 
 namespace sph {
@@ -13,26 +12,28 @@ template <int D>
 class Particles {
  public:
   // Persistent state (written to snapshots).
-  std::vector<Vec<D>> x;             ///< position [m]
-  std::vector<Vec<D>> v;             ///< velocity [m/s]
-  std::vector<Real> rho;             ///< density [kg/m^3]
-  std::vector<Real> p;               ///< pressure [Pa]
-  std::vector<Real> m;               ///< mass [kg] (per metre of width in 2D)
-  std::vector<std::int32_t> phase;   ///< index into the scene's phases (walls: their reference phase)
-  std::vector<Kind> kind;            ///< fluid or wall
-  std::vector<std::int32_t> group;   ///< which scene object (block, wall, gate) created it
+  std::vector<Vec<D>> x;  ///< position [m]
+  std::vector<Vec<D>> v;  ///< velocity [m/s]
+  std::vector<Real> rho;  ///< density [kg/m^3]
+  std::vector<Real> p;    ///< pressure [Pa]
+  std::vector<Real> m;    ///< mass [kg] (per metre of width in 2D)
+  std::vector<std::int32_t>
+      phase;               ///< index into the scene's phases (walls: their reference phase)
+  std::vector<Kind> kind;  ///< fluid or wall
+  std::vector<std::int32_t> group;  ///< which scene object (block, wall, gate) created it
 
   // Rates and saved stage state (scratch).
-  std::vector<Vec<D>> a;             ///< acceleration dv/dt [m/s^2]
-  std::vector<Real> drho;            ///< drho/dt [kg/m^3/s]
-  std::vector<Vec<D>> x0, v0;        ///< state at the start of the step
+  std::vector<Vec<D>> a;       ///< acceleration dv/dt [m/s^2]
+  std::vector<Real> drho;      ///< drho/dt [kg/m^3/s]
+  std::vector<Vec<D>> x0, v0;  ///< state at the start of the step
   std::vector<Real> rho0;
 
   // Optional fields: empty unless enabled.
-  std::vector<Mat<D>> tau;           ///< viscous (deviatoric) stress [Pa]  (strain-rate viscosity)
-  std::vector<Vec<D>> vw;            ///< wall ghost velocity for no-slip [m/s] (dummy-particle walls)
-  std::vector<Vec<D>> wall_normal;   ///< unit normal of the wall surface, into the fluid (dummy walls)
-  std::vector<Real> wall_depth;      ///< distance of a wall particle behind the wall surface [m]
+  std::vector<Mat<D>> tau;  ///< viscous (deviatoric) stress [Pa]  (strain-rate viscosity)
+  std::vector<Vec<D>> vw;   ///< wall ghost velocity for no-slip [m/s] (dummy-particle walls)
+  std::vector<Vec<D>>
+      wall_normal;               ///< unit normal of the wall surface, into the fluid (dummy walls)
+  std::vector<Real> wall_depth;  ///< distance of a wall particle behind the wall surface [m]
 
   Particles() {
     reg_.add("x", x, FieldRole::persistent, true);
@@ -71,9 +72,18 @@ class Particles {
   /// Appends one particle; rates and optional fields are zero.
   void push_back(const Vec<D>& xi, const Vec<D>& vi, Real rhoi, Real mi, std::int32_t ph, Kind k,
                  std::int32_t grp) {
-    x.push_back(xi); v.push_back(vi); rho.push_back(rhoi); p.push_back(0); m.push_back(mi);
-    phase.push_back(ph); kind.push_back(k); group.push_back(grp);
-    if (vw_on_) { wall_normal.push_back(Vec<D>::Zero()); wall_depth.push_back(0); }
+    x.push_back(xi);
+    v.push_back(vi);
+    rho.push_back(rhoi);
+    p.push_back(0);
+    m.push_back(mi);
+    phase.push_back(ph);
+    kind.push_back(k);
+    group.push_back(grp);
+    if (vw_on_) {
+      wall_normal.push_back(Vec<D>::Zero());
+      wall_depth.push_back(0);
+    }
     resize_scratch();
   }
 
@@ -106,7 +116,11 @@ class Particles {
   }
   void resize_scratch() {
     const Index n = size();
-    a.resize(n, Vec<D>::Zero()); drho.resize(n, 0); x0.resize(n); v0.resize(n); rho0.resize(n);
+    a.resize(n, Vec<D>::Zero());
+    drho.resize(n, 0);
+    x0.resize(n);
+    v0.resize(n);
+    rho0.resize(n);
     if (tau_on_) tau.resize(n, Mat<D>::Zero());
     if (vw_on_) vw.resize(n, Vec<D>::Zero());
   }

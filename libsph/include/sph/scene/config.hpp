@@ -4,7 +4,6 @@
 /// Every key, its unit, default and allowed range is documented in docs/config.md.
 #include <sph/core/error.hpp>
 #include <sph/core/types.hpp>
-
 #include <string>
 #include <string_view>
 #include <vector>
@@ -19,18 +18,18 @@ struct DomainConfig {
 
 /// [time]: simulated interval and output cadence.
 struct TimeConfig {
-  Real start = 0.0;            ///< [s] may be negative: settle first, remove gates at t = 0
-  Real end = 1.0;              ///< [s] > start
-  Real output_interval = 0.1;  ///< [s] > 0: time between HDF5 snapshots
+  Real start = 0.0;                ///< [s] may be negative: settle first, remove gates at t = 0
+  Real end = 1.0;                  ///< [s] > start
+  Real output_interval = 0.1;      ///< [s] > 0: time between HDF5 snapshots
   Real timeseries_interval = 0.0;  ///< [s] >= 0: time between timeseries.csv rows (0: every step)
   Real progress_interval = 5.0;    ///< [s of wall time] > 0: time between progress lines
 };
 
 /// [discretisation]: particle spacing and kernel.
 struct DiscretisationConfig {
-  Real dx = 0.01;                     ///< [m] initial particle spacing, > 0
-  Real h_over_dx = 1.3;               ///< [-] smoothing length h = h_over_dx * dx, in [0.9, 3]
-  std::string kernel = "cubic_spline"; ///< "cubic_spline" (seed eq. 3) | "wendland_c2"
+  Real dx = 0.01;                       ///< [m] initial particle spacing, > 0
+  Real h_over_dx = 1.3;                 ///< [-] smoothing length h = h_over_dx * dx, in [0.9, 3]
+  std::string kernel = "cubic_spline";  ///< "cubic_spline" (seed eq. 3) | "wendland_c2"
 };
 
 /// [numerics]: integrator, time-step control and stabilisation terms.
@@ -44,25 +43,26 @@ struct NumericsConfig {
   std::string density_diffusion = "fourtakas";  ///< "fourtakas" | "molteni_colagrossi" | "none"
   Real delta = 0.1;                             ///< [-] density-diffusion coefficient, [0, 1]
   Real artificial_viscosity = 0.0;              ///< [-] Monaghan alpha, [0, 10]; 0 = off
-  std::string viscosity_operator = "morris";  ///< "morris" (Laplacian of eq. 9) | "strain_rate" (eqs 9-11)
-  std::string boundary = "adami";               ///< "adami" (dummy particles) | "dynamic" (DBC)
+  std::string viscosity_operator =
+      "morris";                    ///< "morris" (Laplacian of eq. 9) | "strain_rate" (eqs 9-11)
+  std::string boundary = "adami";  ///< "adami" (dummy particles) | "dynamic" (DBC)
 };
 
 /// [phases.NAME]: a fluid phase with its own equation of state and rheology.
 struct PhaseConfig {
-  std::string name;                  ///< the table's key, e.g. "water"
-  Real rho0 = 1000.0;                ///< [kg/m^3] reference density, (0, 1e5]
-  Real c0 = 20.0;                    ///< [m/s] numerical speed of sound, (0, 1e5]
-  Real dynamic_viscosity = 1e-3;     ///< [Pa s] mu, [0, 1e6]
+  std::string name;                    ///< the table's key, e.g. "water"
+  Real rho0 = 1000.0;                  ///< [kg/m^3] reference density, (0, 1e5]
+  Real c0 = 20.0;                      ///< [m/s] numerical speed of sound, (0, 1e5]
+  Real dynamic_viscosity = 1e-3;       ///< [Pa s] mu, [0, 1e6]
   std::string rheology = "newtonian";  ///< "newtonian"
 };
 
 /// [[blocks]]: a rectangle filled with fluid particles on a dx lattice.
 struct BlockConfig {
-  std::string phase;         ///< name of a [phases.NAME] table, required
-  Vec2 min{0, 0}, max{0, 0}; ///< [m] required, inside the domain, max > min
-  Vec2 velocity{0, 0};       ///< [m/s] initial velocity
-  bool hydrostatic = true;   ///< initial density from the hydrostatic pressure below the block top
+  std::string phase;          ///< name of a [phases.NAME] table, required
+  Vec2 min{0, 0}, max{0, 0};  ///< [m] required, inside the domain, max > min
+  Vec2 velocity{0, 0};        ///< [m/s] initial velocity
+  bool hydrostatic = true;    ///< initial density from the hydrostatic pressure below the block top
 };
 
 /// [[walls]]: boundary particles. A "tank" is a box of `layers` particle layers around the inner
@@ -88,8 +88,8 @@ struct OutputConfig {
 
 /// [diagnostics]: case-specific measurements written to timeseries.csv.
 struct DiagnosticsConfig {
-  bool front = false;     ///< surge front position along +x (column front_x_m)
-  Real front_bin = 2.0;   ///< [dx] bin width of the contiguous-run front detection, [1, 10]
+  bool front = false;    ///< surge front position along +x (column front_x_m)
+  Real front_bin = 2.0;  ///< [dx] bin width of the contiguous-run front detection, [1, 10]
 };
 
 /// A whole scene, validated. `resolved_json` is the full resolved config (defaults and
@@ -121,7 +121,8 @@ struct SceneConfig {
 /// Parses and validates a scene file; `overrides` are "dotted.key=value" strings (values in TOML
 /// syntax, e.g. `time.end=0.5`, `phases.water.c0=30`, `blocks[0].max=[1.0, 2.0]`) applied before
 /// validation. Throws ConfigError naming the file, line, key and allowed range on any problem.
-SceneConfig load_scene_config(const std::string& path, const std::vector<std::string>& overrides = {});
+SceneConfig load_scene_config(const std::string& path,
+                              const std::vector<std::string>& overrides = {});
 
 /// As load_scene_config, from text in memory; `source` names it in error messages.
 SceneConfig parse_scene_config(std::string_view text, const std::string& source,

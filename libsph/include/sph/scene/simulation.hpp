@@ -1,6 +1,8 @@
 #pragma once
 /// A running scene: particles, cell grid, kernel and model, advanced by the symplectic scheme.
 /// The step reads like the algorithm; every pass is a free function with one job.
+#include <chrono>
+#include <cmath>
 #include <sph/boundary/dummy_particles.hpp>
 #include <sph/integrate/symplectic.hpp>
 #include <sph/integrate/time_step.hpp>
@@ -9,9 +11,6 @@
 #include <sph/terms/continuity_momentum.hpp>
 #include <sph/terms/equation_of_state.hpp>
 #include <sph/terms/viscous_stress.hpp>
-
-#include <chrono>
-#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -28,14 +27,17 @@ template <int D, class K>
 class Simulation {
  public:
   Simulation(const SceneConfig& cfg, const K& kernel)
-      : cfg_(cfg), model_(make_model(cfg)), W_(kernel),
+      : cfg_(cfg),
+        model_(make_model(cfg)),
+        W_(kernel),
         grid_(cfg.domain.min, cfg.domain.max, kernel.support(), cfg.domain.periodic_x),
         t_(cfg.time.start) {
     static_assert(D == 2, "scenes are 2D");
     if (cfg.discretisation.kernel != K::name || std::abs(kernel.h - cfg.h()) > 1e-12 * cfg.h())
-      throw std::invalid_argument(std::string("Simulation: kernel ") + K::name + " with h = " +
-                                  std::to_string(kernel.h) + " m does not match the scene's " +
-                                  cfg.discretisation.kernel + " with h = " + std::to_string(cfg.h()) + " m");
+      throw std::invalid_argument(std::string("Simulation: kernel ") + K::name +
+                                  " with h = " + std::to_string(kernel.h) +
+                                  " m does not match the scene's " + cfg.discretisation.kernel +
+                                  " with h = " + std::to_string(cfg.h()) + " m");
     if (model_.viscous() && model_.viscosity == ViscosityOperator::strain_rate) p_.enable_stress();
     if (model_.boundary == BoundaryMethod::adami) p_.enable_wall_velocity();
     fill_particles(cfg, model_, p_);
@@ -59,9 +61,16 @@ class Simulation {
     limit_ = next_time_step(p_, model_, control_);
     const Real dt = std::min(limit_.dt, t_max - t_);
     const bool wall_rho = model_.boundary == BoundaryMethod::dynamic;
-    timed(times_.integrate, [&] { save_state(p_); predict(p_, dt / 2, wall_rho); wrap(); });
+    timed(times_.integrate, [&] {
+      save_state(p_);
+      predict(p_, dt / 2, wall_rho);
+      wrap();
+    });
     compute_rates();
-    timed(times_.integrate, [&] { correct(p_, dt, wall_rho); wrap(); });
+    timed(times_.integrate, [&] {
+      correct(p_, dt, wall_rho);
+      wrap();
+    });
     t_ += dt;
     dt_ = dt;
     ++steps_;

@@ -8,7 +8,8 @@
 ///   dv_i/dt   = sum_j m_j [ -(p_i + p_j) I + tau_i + tau_j ] / (rho_i rho_j) . grad_i W_ij + g
 ///             - sum_j m_j Pi_ij grad_i W_ij                                     (artificial visc.)
 /// with V_j = m_j / rho_j. D_i is Molteni & Colagrossi (2009) or Fourtakas et al. (2019):
-///   D_i = 2 delta h c0 sum_j V_j [(rho_i - rho_j) - (rho_i^H - rho_j^H)] x_ij . grad_i W_ij / (r^2 + eta^2)
+///   D_i = 2 delta h c0 sum_j V_j [(rho_i - rho_j) - (rho_i^H - rho_j^H)] x_ij . grad_i W_ij / (r^2
+///   + eta^2)
 /// where the hydrostatic part rho_i^H - rho_j^H = rho_ij g . x_ij / c^2(rho_ij) (Fourtakas only).
 #include <sph/boundary/dummy_particles.hpp>
 #include <sph/core/model.hpp>
@@ -30,7 +31,7 @@ void continuity_and_momentum(const CellGrid<D>& grid, Particles<D>& p, const K& 
   const Real alpha = model.alpha_av;
   const Real h = model.h;
 
-  #pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
     const bool fluid_i = p.is_fluid(i);
     if (!fluid_i && !dbc) continue;  // dummy walls get their state from dummy_wall_state

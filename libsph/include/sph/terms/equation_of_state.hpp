@@ -10,7 +10,7 @@ template <int D>
 void update_pressure(Particles<D>& p, const Model<D>& model) {
   const bool walls_too = model.boundary == BoundaryMethod::dynamic;
   const Index n = p.size();
-  #pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i)
     if (p.is_fluid(i) || walls_too) p.p[i] = model.eos[p.phase[i]].pressure(p.rho[i]);
 }

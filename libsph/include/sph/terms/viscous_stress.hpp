@@ -32,7 +32,7 @@ Mat<D> strain_rate(const CellGrid<D>& grid, const Particles<D>& p, const K& W, I
 template <int D, class K>
 void newtonian_stress(const CellGrid<D>& grid, Particles<D>& p, const K& W, const Model<D>& model) {
   const Index n = p.size();
-  #pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) p.tau[i] = (2 * model.mu[p.phase[i]]) * strain_rate(grid, p, W, i);
 }
 

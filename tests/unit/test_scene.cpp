@@ -1,0 +1,153 @@
+// Scene building and the solver's bookkeeping: lattice filling, hydrostatic start, tank walls
+// and their geometry, gate removal at t = 0, momentum conservation of the pair forces.
+#include <catch2/catch.hpp>
+#include <sph/diag/conservation.hpp>
+#include <sph/kernels/kernels.hpp>
+#include <sph/scene/simulation.hpp>
+
+using namespace sph;
+
+namespace {
+
+const char* gated_scene = R"(
+[domain]
+min = [-0.1, -0.1]
+max = [1.1, 0.6]
+[time]
+start = -0.05
+end = 0.1
+[discretisation]
+dx = 0.02
+[phases.water]
+c0 = 15.0
+[[blocks]]
+phase = "water"
+min = [0.0, 0.0]
+max = [0.2, 0.4]
+[[walls]]
+shape = "tank"
+min = [0.0, 0.0]
+max = [1.0, 0.5]
+[[gates]]
+min = [0.2, 0.0]
+max = [0.26, 0.5]
+remove_time = 0.0
+)";
+
+}  // namespace
+
+TEST_CASE("blocks fill a dx lattice with hydrostatic density and mass rho dx^2", "[scene]") {
+  const auto cfg = parse_scene_config(gated_scene, "gated scene");
+  const auto model = make_model(cfg);
+  Particles<2> p;
+  fill_particles(cfg, model, p);
+  Index fluid = 0, walls = 0, gate = 0;
+  const Tait eos(1000, 15);
+  for (Index i = 0; i < p.size(); ++i) {
+    if (p.is_fluid(i)) {
+      ++fluid;
+      const Real expect = eos.density(1000 * 9.81 * (0.4 - p.x[i][1]));
+      CHECK(p.rho[i] == Approx(expect).epsilon(1e-14));
+      CHECK(p.m[i] == Approx(p.rho[i] * 0.02 * 0.02).epsilon(1e-14));
+    } else if (p.group[i] == gate_group(cfg, 0)) {
+      ++gate;
+    } else {
+      ++walls;
+    }
+  }
+  CHECK(fluid == 10 * 20);
+  CHECK(gate == 3 * 25);
+  // Tank: ceil(2 h / dx) = 3 layers: floor (50 + 6) x 3 plus two sides 25 x 3.
+  CHECK(tank_layers(cfg, cfg.walls[0]) == 3);
+  CHECK(walls == 56 * 3 + 2 * 25 * 3);
+}
+
+TEST_CASE("dummy walls know their surface: normal into the fluid and depth behind it", "[scene]") {
+  const auto cfg = parse_scene_config(gated_scene, "gated scene");
+  Simulation<2, CubicSpline<2>> sim(cfg, CubicSpline<2>(cfg.h()));
+  const auto& p = sim.particles();
+  int checked = 0;
+  for (Index i = 0; i < p.size(); ++i) {
+    if (p.is_fluid(i) || p.group[i] != 1) continue;  // tank particles
+    const Vec2& x = p.x[i];
+    if (x[1] < 0 && x[0] > 0 && x[0] < 1) {  // floor under the fluid: normal +y, depth -y
+      CHECK(p.wall_normal[i].isApprox(Vec2(0, 1)));
+      CHECK(p.wall_depth[i] == Approx(-x[1]));
+      ++checked;
+    }
+    if (x[0] < 0 && x[1] > 0) {  // left wall: normal +x
+      CHECK(p.wall_normal[i].isApprox(Vec2(1, 0)));
+      CHECK(p.wall_depth[i] == Approx(-x[0]));
+      ++checked;
+    }
+  }
+  CHECK(checked == 50 * 3 + 25 * 3);
+}
+
+TEST_CASE("a gate holds the water until t = 0, then is removed", "[scene]") {
+  const auto cfg = parse_scene_config(gated_scene, "gated scene");
+  Simulation<2, CubicSpline<2>> sim(cfg, CubicSpline<2>(cfg.h()));
+  const Index n0 = sim.particles().size();
+  const std::int32_t gate = gate_group(cfg, 0);
+  auto gate_count = [&] {
+    Index c = 0;
+    for (Index i = 0; i < sim.particles().size(); ++i) c += sim.particles().group[i] == gate;
+    return c;
+  };
+  CHECK(gate_count() == 75);
+  while (sim.time() < 0) sim.step(0.0);  // settle behind the gate
+  Real xmax = 0;
+  for (Index i = 0; i < sim.particles().size(); ++i)
+    if (sim.particles().is_fluid(i)) xmax = std::max(xmax, sim.particles().x[i][0]);
+  CHECK(xmax < 0.2);  // held back
+  CHECK(sim.time() == 0.0);
+  sim.step(cfg.time.end);
+  CHECK(gate_count() == 0);
+  CHECK(sim.particles().size() == n0 - 75);
+  while (sim.time() < cfg.time.end) sim.step(cfg.time.end);
+  xmax = 0;
+  for (Index i = 0; i < sim.particles().size(); ++i)
+    if (sim.particles().is_fluid(i)) xmax = std::max(xmax, sim.particles().x[i][0]);
+  CHECK(xmax > 0.25);  // released: the front has run out past the gate
+}
+
+TEST_CASE("pair forces conserve momentum between fluid particles", "[scene]") {
+  // Fluid only, no gravity, no walls, random velocities: the total momentum rate is zero to
+  // round-off because every pair term is antisymmetric (pressure, Morris viscosity, AV).
+  const auto cfg = parse_scene_config(R"(
+[domain]
+min = [0.0, 0.0]
+max = [1.0, 1.0]
+[time]
+end = 1.0
+[gravity]
+g = [0.0, 0.0]
+[discretisation]
+dx = 0.02
+[numerics]
+artificial_viscosity = 0.1
+[phases.water]
+c0 = 10.0
+dynamic_viscosity = 0.01
+[[blocks]]
+phase = "water"
+min = [0.3, 0.3]
+max = [0.7, 0.7]
+)",
+                                      "momentum scene");
+  Simulation<2, CubicSpline<2>> sim(cfg, CubicSpline<2>(cfg.h()));
+  auto& p = sim.particles();
+  for (Index i = 0; i < p.size(); ++i) {
+    p.v[i] = Vec2(std::sin(37.0 * i), std::cos(11.0 * i));
+    p.rho[i] = 1000 * (1 + 0.01 * std::sin(5.0 * i));
+  }
+  sim.compute_rates();
+  Vec2 dP = Vec2::Zero();
+  Real scale = 0;
+  for (Index i = 0; i < p.size(); ++i) {
+    dP += p.m[i] * p.a[i];
+    scale += p.m[i] * p.a[i].norm();
+  }
+  CHECK(dP.norm() < 1e-12 * scale);
+  CHECK(scale > 0);
+}
