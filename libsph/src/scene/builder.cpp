@@ -31,6 +31,16 @@ Model<2> make_model(const SceneConfig& cfg) {
   for (const auto& ph : cfg.phases) {
     m.eos.emplace_back(ph.rho0, ph.c0);
     m.mu.push_back(ph.dynamic_viscosity);
+    PhaseRheology r;
+    if (ph.rheology == "hbp") {
+      r.hbp = true;
+      r.hb = {ph.dynamic_viscosity, ph.power_index, ph.papanastasiou_m, ph.viscosity_cap};
+      r.drucker_prager = ph.yield_criterion == "drucker_prager";
+      r.dp = DruckerPrager::from_mohr_coulomb(ph.friction_angle, ph.cohesion,
+                                              dp_matching_from(ph.dp_matching));
+      r.tau_y = ph.yield_stress;
+    }
+    m.rheology.push_back(r);
   }
   m.gravity = cfg.gravity;
   m.h = cfg.h();

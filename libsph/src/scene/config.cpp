@@ -184,7 +184,11 @@ const std::vector<SchemaTable>& schema() {
        "[numerics]",
        {"integrator", "time_step", "dt", "cfl", "force_factor", "viscous_factor",
         "density_diffusion", "delta", "artificial_viscosity", "viscosity_operator", "boundary"}},
-      {"phases", "[phases.NAME]", {"rho0", "c0", "dynamic_viscosity", "rheology"}},
+      {"phases",
+       "[phases.NAME]",
+       {"rho0", "c0", "dynamic_viscosity", "rheology", "power_index", "papanastasiou_m",
+        "viscosity_cap", "yield_criterion", "yield_stress", "friction_angle", "cohesion",
+        "dp_matching"}},
       {"blocks", "[[blocks]]", {"phase", "min", "max", "velocity", "hydrostatic"}},
       {"walls", "[[walls]]", {"shape", "min", "max", "layers", "open_top", "velocity"}},
       {"gates", "[[gates]]", {"min", "max", "remove_time"}},
@@ -708,9 +712,38 @@ void read_phases(const Context& ctx, toml::table& root, SceneConfig& cfg) {
     p.rho0 = t.real("rho0", 1000.0, left_open(0, 1e5), "kg/m^3");
     p.c0 = t.real("c0", std::nullopt, left_open(0, 1e5), "m/s");
     p.dynamic_viscosity = t.real("dynamic_viscosity", 1e-3, closed(0, 1e6), "Pa s");
-    p.rheology = t.choice("rheology", {"newtonian"});
+    p.rheology = t.choice("rheology", {"newtonian", "hbp"});
+    static const char* const hbp_keys[] = {"power_index",     "papanastasiou_m", "viscosity_cap",
+                                           "yield_criterion", "yield_stress",    "friction_angle",
+                                           "cohesion",        "dp_matching"};
+    if (p.rheology == "hbp") {
+      p.power_index = t.real("power_index", 1.0, closed(0.2, 2.0), "");
+      p.papanastasiou_m = t.real("papanastasiou_m", 100.0, closed(0, 1e6), "s");
+      p.viscosity_cap = t.real("viscosity_cap", std::nullopt, left_open(0, 1e9), "Pa s");
+      p.yield_criterion = t.choice("yield_criterion", {"drucker_prager", "constant"});
+      p.yield_stress = t.real("yield_stress", 0.0, closed(0, 1e7), "Pa");
+      p.friction_angle = t.real("friction_angle", 30.0, closed(0, 60), "deg");
+      p.cohesion = t.real("cohesion", 0.0, closed(0, 1e7), "Pa");
+      p.dp_matching = t.choice("dp_matching", {"plane_strain", "compression_cone", "mohr_coulomb"});
+    } else {
+      for (const char* k : hbp_keys)
+        if (const toml::node* n = tbl->get(k))
+          ctx.fail(n, path + "." + k,
+                   fmt::format("{}.{} applies only to rheology = \"hbp\" (this phase is \"{}\")",
+                               path, k, p.rheology));
+    }
     cfg.phases.push_back(std::move(p));
   }
+  // Drucker-Prager needs the effective (skeleton) pressure; with pore water that needs the
+  // pore-pressure model, which is not implemented yet.
+  bool water = false;
+  for (const auto& ph : cfg.phases) water |= ph.rheology == "newtonian";
+  for (const auto& ph : cfg.phases)
+    if (ph.rheology == "hbp" && ph.yield_criterion == "drucker_prager" && water)
+      ctx.fail(phases.get(ph.name), "phases." + ph.name + ".yield_criterion",
+               "yield_criterion = \"drucker_prager\" with a Newtonian (water) phase in the scene "
+               "needs the pore-pressure model, which is not implemented yet: use a dry scene or "
+               "yield_criterion = \"constant\"");
 }
 
 /// Checks that [lo, hi] of entry `t` is inside the domain (tolerance kTol).

@@ -4,6 +4,8 @@
 /// (converted once from the scene's method names).
 #include <sph/core/types.hpp>
 #include <sph/eos/tait.hpp>
+#include <sph/rheology/drucker_prager.hpp>
+#include <sph/rheology/herschel_bulkley_papanastasiou.hpp>
 #include <vector>
 
 namespace sph {
@@ -28,24 +30,54 @@ inline const char* to_string(DtLimit l) noexcept {
   return "?";
 }
 
+/// The rheology of one phase: Newtonian (viscosity mu), or HBP with a constant or a
+/// Drucker-Prager yield stress.
+struct PhaseRheology {
+  bool hbp = false;
+  HerschelBulkleyPapanastasiou hb;  ///< used when hbp
+  bool drucker_prager = false;      ///< yield stress from DP (else the constant tau_y)
+  DruckerPrager dp;
+  Real tau_y = 0;  ///< [Pa] constant yield stress
+  /// Yield stress [Pa] at mean effective pressure p_eff [Pa].
+  Real yield_stress(Real p_eff) const noexcept {
+    return drucker_prager ? dp.yield_stress(p_eff) : tau_y;
+  }
+};
+
 template <int D>
 struct Model {
-  std::vector<Tait> eos;            ///< per phase
-  std::vector<Real> mu;             ///< dynamic viscosity per phase [Pa s]
-  Vec<D> gravity = Vec<D>::Zero();  ///< [m/s^2]
-  Real h = 0;                       ///< smoothing length [m]
-  Real dx = 0;                      ///< initial particle spacing [m]
+  std::vector<Tait> eos;  ///< per phase
+  std::vector<Real> mu;   ///< dynamic viscosity per phase [Pa s] (hbp: the consistency K)
+  std::vector<PhaseRheology> rheology;  ///< per phase
+  Vec<D> gravity = Vec<D>::Zero();      ///< [m/s^2]
+  Real h = 0;                           ///< smoothing length [m]
+  Real dx = 0;                          ///< initial particle spacing [m]
   DensityDiffusion diffusion = DensityDiffusion::fourtakas;
   Real delta = 0.1;   ///< density-diffusion coefficient [-]
   Real alpha_av = 0;  ///< Monaghan artificial viscosity alpha [-]; 0 = off
-  ViscosityOperator viscosity = ViscosityOperator::strain_rate;
+  ViscosityOperator viscosity = ViscosityOperator::morris;
   BoundaryMethod boundary = BoundaryMethod::adami;
 
   Real eta2() const noexcept { return Real(0.01) * h * h; }  ///< regularisation of 1/r^2 [m^2]
   bool viscous() const noexcept {
     for (Real m : mu)
       if (m > 0) return true;
+    return non_newtonian();
+  }
+  /// True if any phase needs the per-particle apparent viscosity (HBP).
+  bool non_newtonian() const noexcept {
+    for (const auto& r : rheology)
+      if (r.hbp) return true;
     return false;
+  }
+  /// Largest kinematic viscosity any particle can have [m^2/s], for the viscous time step.
+  Real max_kinematic_viscosity() const noexcept {
+    Real nu = 0;
+    for (std::size_t k = 0; k < mu.size(); ++k) {
+      const Real eta = (k < rheology.size() && rheology[k].hbp) ? rheology[k].hb.eta_max : mu[k];
+      nu = std::max(nu, eta / eos[k].rho0);
+    }
+    return nu;
   }
 };
 

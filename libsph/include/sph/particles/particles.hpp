@@ -30,6 +30,7 @@ class Particles {
 
   // Optional fields: empty unless enabled.
   std::vector<Mat<D>> tau;  ///< viscous (deviatoric) stress [Pa]  (strain-rate viscosity)
+  std::vector<Real> eta;    ///< apparent dynamic viscosity [Pa s]  (non-Newtonian phases)
   std::vector<Vec<D>> vw;   ///< wall ghost velocity for no-slip [m/s] (dummy-particle walls)
   std::vector<Vec<D>>
       wall_normal;               ///< unit normal of the wall surface, into the fluid (dummy walls)
@@ -64,6 +65,14 @@ class Particles {
     enable(vw, "vw", vw_on_);
   }
   bool has_stress() const noexcept { return tau_on_; }
+  /// Per-particle apparent viscosity, written to snapshots as "eta".
+  void enable_apparent_viscosity() {
+    if (eta_on_) return;
+    reg_.add("eta", eta, FieldRole::scratch, true);
+    eta_on_ = true;
+    resize_scratch();
+  }
+  bool has_apparent_viscosity() const noexcept { return eta_on_; }
   bool has_wall_velocity() const noexcept { return vw_on_; }
 
   Index size() const noexcept { return static_cast<Index>(x.size()); }
@@ -122,10 +131,11 @@ class Particles {
     v0.resize(n);
     rho0.resize(n);
     if (tau_on_) tau.resize(n, Mat<D>::Zero());
+    if (eta_on_) eta.resize(n, 0);
     if (vw_on_) vw.resize(n, Vec<D>::Zero());
   }
   FieldRegistry reg_;
-  bool tau_on_ = false, vw_on_ = false;
+  bool tau_on_ = false, vw_on_ = false, eta_on_ = false;
 };
 
 }  // namespace sph

@@ -49,12 +49,25 @@ struct NumericsConfig {
 };
 
 /// [phases.NAME]: a fluid phase with its own equation of state and rheology.
+/// rheology = "hbp" makes it a Herschel-Bulkley-Papanastasiou fluid (docs/theory.md section 9),
+/// with dynamic_viscosity as its consistency K [Pa s^n] and a yield stress that is constant or
+/// from Drucker-Prager on the effective pressure.
 struct PhaseConfig {
   std::string name;                    ///< the table's key, e.g. "water"
   Real rho0 = 1000.0;                  ///< [kg/m^3] reference density, (0, 1e5]
   Real c0 = 20.0;                      ///< [m/s] numerical speed of sound, (0, 1e5]
-  Real dynamic_viscosity = 1e-3;       ///< [Pa s] mu, [0, 1e6]
-  std::string rheology = "newtonian";  ///< "newtonian"
+  Real dynamic_viscosity = 1e-3;       ///< [Pa s] mu (hbp: consistency K [Pa s^n]), [0, 1e6]
+  std::string rheology = "newtonian";  ///< "newtonian" | "hbp"
+  // rheology = "hbp" only:
+  Real power_index = 1;                            ///< [-] n, [0.2, 2]
+  Real papanastasiou_m = 100;                      ///< [s] m, [0, 1e6]
+  Real viscosity_cap = 0;                          ///< [Pa s] eta_max, required for hbp, (0, 1e9]
+  std::string yield_criterion = "drucker_prager";  ///< "drucker_prager" | "constant"
+  Real yield_stress = 0;     ///< [Pa] tau_y for yield_criterion = "constant", [0, 1e7]
+  Real friction_angle = 30;  ///< [deg] phi for Drucker-Prager, [0, 60]
+  Real cohesion = 0;         ///< [Pa] c for Drucker-Prager, [0, 1e7]
+  std::string dp_matching =
+      "plane_strain";  ///< "plane_strain" | "compression_cone" | "mohr_coulomb"
 };
 
 /// [[blocks]]: a rectangle filled with fluid particles on a dx lattice.

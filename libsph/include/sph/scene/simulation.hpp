@@ -8,6 +8,7 @@
 #include <sph/integrate/time_step.hpp>
 #include <sph/neighbors/cell_grid.hpp>
 #include <sph/scene/builder.hpp>
+#include <sph/terms/apparent_viscosity.hpp>
 #include <sph/terms/continuity_momentum.hpp>
 #include <sph/terms/equation_of_state.hpp>
 #include <sph/terms/viscous_stress.hpp>
@@ -19,8 +20,10 @@ namespace sph {
 
 /// Wall-clock seconds spent in each pass, accumulated over the run.
 struct PassTimes {
-  double grid = 0, sort = 0, boundary = 0, stress = 0, rates = 0, integrate = 0;
-  double total() const noexcept { return grid + sort + boundary + stress + rates + integrate; }
+  double grid = 0, sort = 0, boundary = 0, rheology = 0, stress = 0, rates = 0, integrate = 0;
+  double total() const noexcept {
+    return grid + sort + boundary + rheology + stress + rates + integrate;
+  }
 };
 
 template <int D, class K>
@@ -39,6 +42,7 @@ class Simulation {
                                   " m does not match the scene's " + cfg.discretisation.kernel +
                                   " with h = " + std::to_string(cfg.h()) + " m");
     if (model_.viscous() && model_.viscosity == ViscosityOperator::strain_rate) p_.enable_stress();
+    if (model_.non_newtonian()) p_.enable_apparent_viscosity();
     if (model_.boundary == BoundaryMethod::adami) p_.enable_wall_velocity();
     fill_particles(cfg, model_, p_);
     control_.fixed = cfg.numerics.time_step == "fixed";
@@ -76,14 +80,22 @@ class Simulation {
     ++steps_;
   }
 
-  /// Pressure from the EOS, wall state, viscous stress, then continuity and momentum.
+  /// Pressure from the EOS, wall state, [apparent viscosity], [viscous stress], then continuity
+  /// and momentum.
   void compute_rates() {
     timed(times_.boundary, [&] {
       update_pressure(p_, model_);
       if (model_.boundary == BoundaryMethod::adami) dummy_wall_state(grid_, p_, W_, model_);
     });
-    if (p_.has_stress()) timed(times_.stress, [&] { newtonian_stress(grid_, p_, W_, model_); });
-    timed(times_.rates, [&] { continuity_and_momentum(grid_, p_, W_, model_); });
+    const bool apparent = p_.has_apparent_viscosity();
+    if (apparent) timed(times_.rheology, [&] { apparent_viscosity(grid_, p_, W_, model_); });
+    if (p_.has_stress()) timed(times_.stress, [&] { viscous_stress(grid_, p_, W_, model_); });
+    timed(times_.rates, [&] {
+      if (apparent)
+        continuity_and_momentum<true>(grid_, p_, W_, model_);
+      else
+        continuity_and_momentum<false>(grid_, p_, W_, model_);
+    });
   }
 
   Particles<D>& particles() noexcept { return p_; }

@@ -6,6 +6,8 @@
 ///
 ///   drho_i/dt = rho_i sum_j V_j v_ij . grad_i W_ij  +  D_i
 ///   dv_i/dt   = sum_j m_j [ -(p_i + p_j) I + tau_i + tau_j ] / (rho_i rho_j) . grad_i W_ij + g
+///             (or, with the Morris operator, the viscous part
+///              sum_j m_j mu_ij (x_ij . grad_i W_ij) / (rho_i rho_j (r^2 + eta^2)) v_ij)
 ///             - sum_j m_j Pi_ij grad_i W_ij                                     (artificial visc.)
 /// with V_j = m_j / rho_j. D_i is Molteni & Colagrossi (2009) or Fourtakas et al. (2019):
 ///   D_i = 2 delta h c0 sum_j V_j [(rho_i - rho_j) - (rho_i^H - rho_j^H)] x_ij . grad_i W_ij / (r^2
@@ -18,7 +20,9 @@
 
 namespace sph {
 
-template <int D, class K>
+/// ApparentViscosity: read the per-particle viscosity p.eta (scenes with a non-Newtonian phase)
+/// instead of the phase constants; a water-only scene compiles the loop without it.
+template <bool ApparentViscosity = false, int D, class K>
 void continuity_and_momentum(const CellGrid<D>& grid, Particles<D>& p, const K& W,
                              const Model<D>& model) {
   const Index n = p.size();
@@ -41,7 +45,7 @@ void continuity_and_momentum(const CellGrid<D>& grid, Particles<D>& p, const K& 
     const int phi = p.phase[i];
     const Tait& eos_i = model.eos[phi];
     const Real dcoef = 2 * model.delta * h * eos_i.c0;
-    const Real mui = model.mu[phi];
+    const Real mui = ApparentViscosity ? p.eta[i] : model.mu[phi];
     Real drho_v = 0, drho_d = 0;  // velocity-divergence and diffusion parts
     Vec<D> acc = Vec<D>::Zero();
     grid.for_each_neighbor(p.x, i, [&](Index j, const Vec<D>& xij, Real r) SPH_INLINE {
@@ -59,9 +63,17 @@ void continuity_and_momentum(const CellGrid<D>& grid, Particles<D>& p, const K& 
       if (stress) f.noalias() += (p.tau[i] + p.tau[j]) * gW;
       acc.noalias() += (p.m[j] * inv_rr) * f;
       if (morris) {
-        const Real muj = model.mu[p.phase[j]];
+        // mu_i + mu_j for a pair of one phase; twice the harmonic mean across phases, so that a
+        // bed's huge viscosity does not leak into the water (GPUSPH); walls take mu_i.
+        Real mu_pair = 2 * mui;
+        if (fluid_j) {
+          const Real muj = ApparentViscosity ? p.eta[j] : model.mu[p.phase[j]];
+          mu_pair = (p.phase[j] == phi && !ApparentViscosity)
+                        ? mui + muj
+                        : 4 * mui * muj / std::max(mui + muj, Real(1e-300));
+        }
         const Vec<D> uij = xi_v - viscous_velocity(p, j);
-        acc.noalias() += (p.m[j] * (mui + muj) * inv_rr * F * r * r / (r * r + eta2)) * uij;
+        acc.noalias() += (p.m[j] * mu_pair * inv_rr * F * r * r / (r * r + eta2)) * uij;
       }
       if (alpha > 0) {
         const Real vr = vij.dot(xij);

@@ -15,25 +15,43 @@ inline const Vec<D>& viscous_velocity(const Particles<D>& p, Index j) noexcept {
   return (!p.is_fluid(j) && p.has_wall_velocity()) ? p.vw[j] : p.v[j];
 }
 
-/// Deviatoric strain rate e_i [1/s] at particle i.
+/// Velocity gradient gv(a, b) = d u^b / d x^a [1/s] at particle i (seed eq. 11).
 template <int D, class K>
-Mat<D> strain_rate(const CellGrid<D>& grid, const Particles<D>& p, const K& W, Index i) {
-  Mat<D> gv = Mat<D>::Zero();  // gv(a, b) = d u^b / d x^a
+Mat<D> velocity_gradient(const CellGrid<D>& grid, const Particles<D>& p, const K& W, Index i) {
+  Mat<D> gv = Mat<D>::Zero();
   const Vec<D> ui = viscous_velocity(p, i);
   grid.for_each_neighbor(p.x, i, [&](Index j, const Vec<D>& xij, Real r) SPH_INLINE {
     const Real vj = p.m[j] / p.rho[j];
     gv.noalias() += (vj * W.grad_factor(r)) * xij * (viscous_velocity(p, j) - ui).transpose();
   });
+  return gv;
+}
+
+/// Deviatoric strain rate of a velocity gradient: sym(gv) - tr(gv)/3 I (plane strain).
+template <int D>
+Mat<D> deviatoric_strain_rate(const Mat<D>& gv) {
   Mat<D> e = Real(0.5) * (gv + gv.transpose());
   e.diagonal().array() -= gv.trace() / 3;
   return e;
 }
 
+/// Deviatoric strain rate e_i [1/s] at particle i.
 template <int D, class K>
-void newtonian_stress(const CellGrid<D>& grid, Particles<D>& p, const K& W, const Model<D>& model) {
+Mat<D> strain_rate(const CellGrid<D>& grid, const Particles<D>& p, const K& W, Index i) {
+  return deviatoric_strain_rate(velocity_gradient(grid, p, W, i));
+}
+
+/// tau_i = 2 eta_i e_i [Pa], eta the phase viscosity or, for non-Newtonian phases, the apparent
+/// viscosity of the particle (walls: their reference phase's viscosity).
+template <int D, class K>
+void viscous_stress(const CellGrid<D>& grid, Particles<D>& p, const K& W, const Model<D>& model) {
   const Index n = p.size();
+  const bool apparent = p.has_apparent_viscosity();
 #pragma omp parallel for schedule(static)
-  for (Index i = 0; i < n; ++i) p.tau[i] = (2 * model.mu[p.phase[i]]) * strain_rate(grid, p, W, i);
+  for (Index i = 0; i < n; ++i) {
+    const Real eta = (apparent && p.is_fluid(i)) ? p.eta[i] : model.mu[p.phase[i]];
+    p.tau[i] = (2 * eta) * strain_rate(grid, p, W, i);
+  }
 }
 
 }  // namespace sph
