@@ -17,7 +17,10 @@ foreach(kind unit validation)
     SPH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     SPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     SPH_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
-  catch_discover_tests(${kind}_tests TEST_PREFIX "${kind}: " PROPERTIES LABELS ${kind})
+  # ctest runs two tests at once on two cores: one OpenMP thread each (the thread-independence
+  # test sets its own counts): two 2-thread tests on two cores stall every OpenMP barrier.
+  catch_discover_tests(${kind}_tests TEST_PREFIX "${kind}: "
+    PROPERTIES LABELS ${kind} ENVIRONMENT OMP_NUM_THREADS=1)
 endforeach()
 
 if(SPH_BUILD_APPS)

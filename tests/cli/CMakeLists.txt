@@ -4,4 +4,5 @@ add_test(NAME "cli: bad input gives one-line errors and writes nothing"
 add_test(NAME "cli: sph_run writes a complete run folder"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_run_folder.sh $<TARGET_FILE:sph_run> ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/run_folder)
 set_tests_properties("cli: bad input gives one-line errors and writes nothing"
-  "cli: sph_run writes a complete run folder" PROPERTIES LABELS cli)
+  "cli: sph_run writes a complete run folder" PROPERTIES LABELS cli
+  ENVIRONMENT OMP_NUM_THREADS=1)

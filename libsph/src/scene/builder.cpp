@@ -69,8 +69,17 @@ void fill_particles(const SceneConfig& cfg, const Model<2>& model, Particles<2>&
       for (int kx = 0; kx < nx; ++kx) {
         const Vec2 x(b.min[0] + (kx + 0.5) * dx, b.min[1] + (ky + 0.5) * dx);
         Real rho = eos.rho0;
-        // Hydrostatic start: p = rho0 g (y_top - y), rho from the EOS (only for downward gravity).
-        if (b.hydrostatic && gy > 0) rho = eos.density(eos.rho0 * gy * (b.max[1] - x[1]));
+        // Hydrostatic start (downward gravity only): p = rho0 g (y_top - y) plus the weight of
+        // the blocks stacked above in the same column (water over a bed), rho from the EOS.
+        if (b.hydrostatic && gy > 0) {
+          Real p_h = eos.rho0 * gy * (b.max[1] - x[1]);
+          for (const auto& o : cfg.blocks) {
+            if (&o == &b || x[0] < o.min[0] || x[0] > o.max[0] || o.min[1] < b.max[1] - 1e-9)
+              continue;
+            p_h += cfg.phases[cfg.phase_index(o.phase)].rho0 * gy * (o.max[1] - o.min[1]);
+          }
+          rho = eos.density(p_h);
+        }
         p.push_back(x, b.velocity, rho, rho * area, ph, Kind::fluid, group);
       }
     ++group;

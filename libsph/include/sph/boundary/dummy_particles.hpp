@@ -8,8 +8,11 @@
 ///   v_ghost = v_w - (v~ - v_w) d_w / d~,   d~ = sum_f W_wf (distance of f from the surface) /
 ///   sum_f W_wf,
 /// with d~ >= dx/2, so that the velocity vanishes on the wall surface (docs/theory.md).
-/// Walls move at their prescribed velocity (a_w = 0). Negative wall pressures are clipped at 0 so
-/// that fluid leaving a wall is not sucked back (documented in docs/theory.md).
+/// Walls move at their prescribed velocity (a_w = 0). Each wall particle takes the phase of its
+/// nearest fluid neighbour as its reference phase (density and mass from that phase's EOS).
+/// Negative wall pressures are clipped at 0 so that fluid leaving a wall is not sucked back
+/// (documented in docs/theory.md).
+#include <cmath>
 #include <sph/core/model.hpp>
 #include <sph/neighbors/cell_grid.hpp>
 
@@ -25,16 +28,27 @@ void dummy_wall_state(const CellGrid<D>& grid, Particles<D>& p, const K& W, cons
     Vec<D> srx = Vec<D>::Zero(), svw = Vec<D>::Zero();
     const Vec<D> n_i = p.wall_normal[i];
     const Real d_i = p.wall_depth[i];
+    Real w_near = 0;
+    std::int32_t phase_near = p.phase[i];
     grid.for_each_neighbor(p.x, i, [&](Index j, const Vec<D>& xij, Real r) SPH_INLINE {
       if (!p.is_fluid(j)) return;
       const Real w = W.w(r);
+      if (w > w_near) {
+        w_near = w;
+        phase_near = p.phase[j];
+      }
       sw += w;
       spw += p.p[j] * w;
       srx += (p.rho[j] * w) * xij;
       svw += w * p.v[j];
       sd += w * (-xij.dot(n_i) - d_i);  // distance of fluid j in front of the wall surface
     });
-    const Tait& eos = model.eos[p.phase[i]];
+    // The wall takes the phase of its nearest fluid neighbour as its reference: its density
+    // and mass follow that phase's equation of state, so that m_w / rho_w = dx^D whatever fluid
+    // touches it (a sediment bed on a floor, water against a side wall).
+    p.phase[i] = phase_near;
+    const Tait& eos = model.eos[phase_near];
+    p.m[i] = eos.rho0 * std::pow(model.dx, D);
     if (sw > 0) {
       const Real pw = std::max(Real(0), (spw + model.gravity.dot(srx)) / sw);
       p.p[i] = pw;
