@@ -8,6 +8,8 @@
 #include <sph/kernels/kernels.hpp>
 #include <sph/scene/simulation.hpp>
 
+#include "pressure_profile.hpp"
+
 using namespace sph;
 
 namespace {
@@ -72,8 +74,6 @@ TankResult settle_tank(const SceneConfig& cfg, const K& W) {
   const auto b1 = fluid_budget(p, 1, sim.model().gravity);
   TankResult r;
   r.mass_exact = masses() == m0;  // bit for bit
-  const int layers = static_cast<int>(H / (2 * dx));
-  std::vector<Real> sum_p(layers, 0), sum_exact(layers, 0);
   Real sq = 0;
   int counted = 0;
   for (Index i = 0; i < p.size(); ++i) {
@@ -87,13 +87,8 @@ TankResult settle_tank(const SceneConfig& cfg, const K& W) {
     sq += e * e;
     ++counted;
     r.worst_particle = std::max(r.worst_particle, std::abs(e));
-    const int k = std::clamp(static_cast<int>(x[1] / (2 * dx)), 0, layers - 1);
-    sum_p[k] += p.p[i];
-    sum_exact[k] += p_exact;
   }
-  for (int k = 0; k < layers; ++k)
-    if (sum_exact[k] > 0)
-      r.worst_layer = std::max(r.worst_layer, std::abs(sum_p[k] / sum_exact[k] - 1));
+  r.worst_layer = test::worst_layer_error(p, H, dx, [&](Real y) { return rho0 * g * (H - y); });
   r.rms_particle = std::sqrt(sq / counted);
   r.rms_speed = std::sqrt(2 * b1.kinetic / b1.mass[0]);
   fmt::print(

@@ -9,6 +9,8 @@
 #include <sph/kernels/kernels.hpp>
 #include <sph/scene/simulation.hpp>
 
+#include "pressure_profile.hpp"
+
 using namespace sph;
 
 TEST_CASE("two-layer hydrostatic tank: heavy fluid under water",
@@ -52,22 +54,14 @@ max = [0.3, 0.45]
   auto p_exact = [&](Real y) {
     return y >= Hi ? 1000 * g * (Hw - y) : 1000 * g * (Hw - Hi) + 1800 * g * (Hi - y);
   };
-  const int layers = static_cast<int>(Hw / (2 * dx));
-  std::vector<Real> sp(layers, 0), se(layers, 0);
   Index mixed = 0;
   for (Index i = 0; i < p.size(); ++i) {
     if (!p.is_fluid(i)) continue;
     const Real y = p.x[i][1];
     if (p.phase[i] == 1 && y > Hi + dx) ++mixed;  // heavy above the interface
     if (p.phase[i] == 0 && y < Hi - dx) ++mixed;  // water below it
-    if (Hw - y < 5 * dx) continue;
-    const int k = std::clamp(static_cast<int>(y / (2 * dx)), 0, layers - 1);
-    sp[k] += p.p[i];
-    se[k] += p_exact(y);
   }
-  Real worst = 0;
-  for (int k = 0; k < layers; ++k)
-    if (se[k] > 0) worst = std::max(worst, std::abs(sp[k] / se[k] - 1));
+  const Real worst = test::worst_layer_error(p, Hw, dx, p_exact);
   fmt::print(
       "two-layer tank at t = {} s: worst layer pressure error {:.4f}, {} particles across the "
       "interface, "

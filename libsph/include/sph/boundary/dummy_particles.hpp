@@ -21,6 +21,7 @@ namespace sph {
 template <int D, class K>
 void dummy_wall_state(const CellGrid<D>& grid, Particles<D>& p, const K& W, const Model<D>& model) {
   const Index n = p.size();
+  const Real volume = std::pow(model.dx, D);  // lattice volume of a wall particle [m^D]
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
     if (p.is_fluid(i)) continue;
@@ -48,7 +49,7 @@ void dummy_wall_state(const CellGrid<D>& grid, Particles<D>& p, const K& W, cons
     // touches it (a sediment bed on a floor, water against a side wall).
     p.phase[i] = phase_near;
     const Tait& eos = model.eos[phase_near];
-    p.m[i] = eos.rho0 * std::pow(model.dx, D);
+    p.m[i] = eos.rho0 * volume;
     if (sw > 0) {
       const Real pw = std::max(Real(0), (spw + model.gravity.dot(srx)) / sw);
       p.p[i] = pw;

@@ -41,16 +41,16 @@ Mat<D> strain_rate(const CellGrid<D>& grid, const Particles<D>& p, const K& W, I
   return deviatoric_strain_rate(velocity_gradient(grid, p, W, i));
 }
 
-/// tau_i = 2 eta_i e_i [Pa], eta the phase viscosity or, for non-Newtonian phases, the apparent
-/// viscosity of the particle (walls: their reference phase's viscosity).
+/// tau_i = 2 mu e_i [Pa] with the phase viscosity mu (walls: their reference phase's). In scenes
+/// with a non-Newtonian phase, apparent_viscosity has already set tau of the fluid particles.
 template <int D, class K>
 void viscous_stress(const CellGrid<D>& grid, Particles<D>& p, const K& W, const Model<D>& model) {
   const Index n = p.size();
   const bool apparent = p.has_apparent_viscosity();
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
-    const Real eta = (apparent && p.is_fluid(i)) ? p.eta[i] : model.mu[p.phase[i]];
-    p.tau[i] = (2 * eta) * strain_rate(grid, p, W, i);
+    if (apparent && p.is_fluid(i)) continue;  // done by apparent_viscosity from the same gradient
+    p.tau[i] = (2 * model.mu[p.phase[i]]) * strain_rate(grid, p, W, i);
   }
 }
 
