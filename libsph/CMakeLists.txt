@@ -4,6 +4,7 @@ add_library(sph SHARED
   src/scene/config.cpp
   src/scene/builder.cpp
   src/scene/run.cpp
+  src/scene/run_folder.cpp
   src/io/hdf5_snapshot.cpp
   src/io/xdmf.cpp
   src/io/text_output.cpp

@@ -1,0 +1,93 @@
+#pragma once
+/// The files of one run folder (run.json, timeseries.csv, HDF5 snapshots and their XDMF index)
+/// and the progress line, for any driver that steps a Simulation itself: run_scene uses them, and
+/// so do apps that stop at exact times to measure (apps/validate).
+#include <chrono>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <sph/core/model.hpp>
+#include <sph/io/text_output.hpp>
+#include <sph/particles/particles.hpp>
+#include <sph/scene/config.hpp>
+#include <string>
+
+namespace sph {
+
+namespace io {
+class CsvWriter;
+class XdmfSeries;
+}  // namespace io
+
+/// Where a run is: simulated time [s], steps taken, the last step [s] and what limited it.
+struct StepState {
+  Real time = 0;
+  long step = 0;
+  Real dt = 0;
+  DtLimit limit = DtLimit::cfl;
+};
+
+/// The StepState of any Simulation.
+template <class Sim>
+StepState step_state(const Sim& sim) {
+  return {sim.time(), sim.steps(), sim.last_dt(), sim.last_limit()};
+}
+
+/// A run folder being written. The constructor writes run.json with `completed = false` and the
+/// header of timeseries.csv; record() writes the time-series row and the snapshot that are due
+/// (by time.timeseries_interval and time.output_interval; both at the first call); finish() writes
+/// the final snapshot if it is not on disk yet and run.json with `completed = true`. The folder
+/// must exist (prepare_output_dir). Throws std::runtime_error on I/O failures.
+class RunFolder {
+ public:
+  RunFolder(const SceneConfig& cfg, const std::string& dir, const std::string& command_line,
+            Index particles);
+  ~RunFolder();
+  RunFolder(const RunFolder&) = delete;
+  RunFolder& operator=(const RunFolder&) = delete;
+
+  void record(const StepState& s, const Particles<2>& p);
+  /// Writes the final snapshot (if not on disk yet), sets `completed = true` in run.json, lets
+  /// `add` add its keys (wall time, steps, ...; snapshots() counts the final one) and writes it.
+  void finish(const StepState& s, const Particles<2>& p,
+              const std::function<void(io::JsonObject&)>& add = {});
+  int snapshots() const noexcept { return snap_; }
+  /// The run.json record as written so far (program, version, scene, config, ...).
+  const io::JsonObject& record_json() const noexcept { return run_; }
+
+ private:
+  void row(const StepState& s, const Particles<2>& p);
+  void snapshot(const StepState& s, const Particles<2>& p);
+
+  SceneConfig cfg_;
+  std::string dir_;
+  io::JsonObject run_;
+  std::unique_ptr<io::CsvWriter> ts_;
+  std::unique_ptr<io::XdmfSeries> xdmf_;
+  int snap_ = 0;
+  bool started_ = false;
+  Real next_row_ = 0, next_out_ = 0;
+  Real last_snapshot_time_ = -std::numeric_limits<Real>::infinity();
+};
+
+/// A progress line on stderr every `interval` seconds of wall time: simulated time, share done,
+/// step, dt and its limit, steps per second and the estimated time left. `label` starts the line.
+class ProgressLine {
+ public:
+  ProgressLine(Real t_start, Real t_end, double interval, bool enabled, std::string label = "");
+  void update(const StepState& s);
+
+ private:
+  using clock = std::chrono::steady_clock;
+  Real t_start_, t_end_;
+  double interval_;
+  bool enabled_;
+  std::string label_;
+  clock::time_point t0_, last_;
+  long step0_ = -1;
+};
+
+/// "42 s", "3.5 min", "1.2 h".
+std::string format_duration(double seconds);
+
+}  // namespace sph

@@ -1,0 +1,129 @@
+// The files of a run folder and the progress line (see sph/scene/run_folder.hpp).
+#include <fmt/core.h>
+#include <omp.h>
+
+#include <cmath>
+#include <filesystem>
+#include <sph/diag/conservation.hpp>
+#include <sph/diag/front.hpp>
+#include <sph/io/hdf5_snapshot.hpp>
+#include <sph/io/xdmf.hpp>
+#include <sph/scene/run_folder.hpp>
+
+namespace sph {
+
+namespace fs = std::filesystem;
+
+std::string format_duration(double s) {
+  if (!std::isfinite(s)) return "?";
+  if (s < 120) return fmt::format("{:.0f} s", s);
+  if (s < 7200) return fmt::format("{:.1f} min", s / 60);
+  return fmt::format("{:.1f} h", s / 3600);
+}
+
+RunFolder::RunFolder(const SceneConfig& cfg, const std::string& dir,
+                     const std::string& command_line, Index particles)
+    : cfg_(cfg), dir_(dir) {
+  run_.set("program", "libsph").set("version", io::version()).set("git_hash", io::git_hash());
+  run_.set("scene", cfg.source).set("command_line", command_line);
+  run_.set("threads", omp_get_max_threads()).set("particles", static_cast<long>(particles));
+  run_.set("completed", false);
+  run_.set_raw("config", cfg.resolved_json.empty() ? "{}" : cfg.resolved_json);
+  run_.write((fs::path(dir_) / "run.json").string());
+
+  // Time series: one row per `timeseries_interval` of simulated time (0: every step).
+  std::vector<std::string> cols = {"time_s",   "step",      "dt_s",
+                                   "dt_limit", "particles", "fluid_particles"};
+  for (const auto& ph : cfg.phases) cols.push_back("mass_" + ph.name + "_kg_per_m");
+  for (const char* c :
+       {"momentum_x_kg_per_s", "momentum_y_kg_per_s", "kinetic_energy_J_per_m",
+        "potential_energy_J_per_m", "max_speed_m_per_s", "rho_min_kg_per_m3", "rho_max_kg_per_m3"})
+    cols.push_back(c);
+  if (cfg.diagnostics.front) cols.push_back("front_x_m");
+  ts_ = std::make_unique<io::CsvWriter>((fs::path(dir_) / "timeseries.csv").string(), cols);
+  xdmf_ = std::make_unique<io::XdmfSeries>((fs::path(dir_) / "snapshots.xdmf").string());
+}
+
+RunFolder::~RunFolder() = default;
+
+void RunFolder::row(const StepState& s, const Particles<2>& p) {
+  const auto b = fluid_budget(p, cfg_.phases.size(), Vec2(cfg_.gravity));
+  std::vector<std::string> cells = {fmt::format("{:.9g}", s.time), fmt::format("{}", s.step),
+                                    fmt::format("{:.6g}", s.dt),   to_string(s.limit),
+                                    fmt::format("{}", p.size()),   fmt::format("{}", b.fluid)};
+  for (Real m : b.mass) cells.push_back(fmt::format("{:.12g}", m));
+  for (Real v :
+       {b.momentum[0], b.momentum[1], b.kinetic, b.potential, b.max_speed, b.rho_min, b.rho_max})
+    cells.push_back(fmt::format("{:.9g}", v));
+  if (cfg_.diagnostics.front) {
+    const Real start = cfg_.blocks.empty() ? cfg_.domain.min[0] : cfg_.blocks[0].min[0];
+    const Real bin = cfg_.diagnostics.front_bin * cfg_.discretisation.dx;
+    cells.push_back(fmt::format("{:.6g}", front_position(p, start, bin)));
+  }
+  ts_->row_text(cells);
+}
+
+void RunFolder::snapshot(const StepState& s, const Particles<2>& p) {
+  if (!cfg_.output.snapshots) return;
+  last_snapshot_time_ = s.time;
+  const std::string name = fmt::format("snapshot_{:06d}.h5", snap_++);
+  const auto views = p.registry().output_views();
+  io::write_snapshot((fs::path(dir_) / name).string(), s.time, s.step, p.size(), views);
+  xdmf_->add(name, s.time, p.size(), views);
+}
+
+void RunFolder::record(const StepState& s, const Particles<2>& p) {
+  if (!started_) {  // the initial state: a snapshot and a row, then the cadences start
+    started_ = true;
+    snapshot(s, p);
+    row(s, p);
+    next_out_ = cfg_.time.start + cfg_.time.output_interval;
+    next_row_ = cfg_.time.start + cfg_.time.timeseries_interval;
+    return;
+  }
+  if (s.time >= next_row_ - 1e-12) {  // timeseries_interval = 0: every step
+    row(s, p);
+    const Real every = cfg_.time.timeseries_interval;
+    if (every > 0)
+      while (next_row_ <= s.time + 1e-12) next_row_ += every;
+  }
+  if (s.time >= next_out_ - 1e-12) {
+    snapshot(s, p);
+    while (next_out_ <= s.time + 1e-12) next_out_ += cfg_.time.output_interval;
+  }
+}
+
+void RunFolder::finish(const StepState& s, const Particles<2>& p,
+                       const std::function<void(io::JsonObject&)>& add) {
+  if (last_snapshot_time_ != s.time) snapshot(s, p);  // the final state is always on disk
+  run_.set("completed", true);
+  if (add) add(run_);
+  run_.write((fs::path(dir_) / "run.json").string());
+}
+
+ProgressLine::ProgressLine(Real t_start, Real t_end, double interval, bool enabled,
+                           std::string label)
+    : t_start_(t_start),
+      t_end_(t_end),
+      interval_(interval),
+      enabled_(enabled),
+      label_(std::move(label)),
+      t0_(clock::now()),
+      last_(t0_) {}
+
+void ProgressLine::update(const StepState& s) {
+  if (!enabled_) return;
+  if (step0_ < 0) step0_ = s.step - 1;  // the first update follows the first step
+  const auto now = clock::now();
+  if (std::chrono::duration<double>(now - last_).count() < interval_) return;
+  last_ = now;
+  const double el = std::chrono::duration<double>(now - t0_).count();
+  const double frac = (s.time - t_start_) / (t_end_ - t_start_);
+  fmt::print(stderr,
+             "  {}t = {:.4f} s of {:.4f} s ({:4.1f}%)  step {}  dt = {:.2e} s ({})  {:.0f} "
+             "steps/s  ETA {}\n",
+             label_, s.time, t_end_, 100 * frac, s.step, s.dt, to_string(s.limit),
+             (s.step - step0_) / el, format_duration(el * (1 - frac) / std::max(frac, 1e-9)));
+}
+
+}  // namespace sph
