@@ -1,0 +1,204 @@
+// Shared pieces of the validation cases (see validate_case.hpp).
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <sph/kernels/kernels.hpp>
+#include <sph/scene/run.hpp>
+#include <sph/scene/simulation.hpp>
+
+#include "validate_case.hpp"
+
+#ifndef SPH_SOURCE_DIR
+#define SPH_SOURCE_DIR "."
+#endif
+
+namespace validate {
+
+namespace fs = std::filesystem;
+
+std::string shortest(double v) { return fmt::format("{}", v); }
+
+std::string scene_path(const Options& opt, const std::string& name) {
+  if (!opt.scene.empty()) return opt.scene;
+  return std::string(SPH_SOURCE_DIR) + "/configs/" + name + ".toml";
+}
+
+sph::SceneConfig load_case_scene(const std::string& path, const Options& opt,
+                                 const std::vector<std::string>& case_overrides, Real default_dx) {
+  std::vector<std::string> sets = case_overrides;
+  if (default_dx > 0) sets.push_back("discretisation.dx=" + shortest(default_dx));
+  sets.insert(sets.end(), opt.sets.begin(), opt.sets.end());
+  if (opt.dx > 0) sets.push_back("discretisation.dx=" + shortest(opt.dx));
+  if (opt.end_time > 0) sets.push_back("time.end=" + shortest(opt.end_time));
+  return sph::load_scene_config(path, sets);
+}
+
+int require_phase(const sph::SceneConfig& cfg, const std::string& name) {
+  const int k = cfg.phase_index(name);
+  if (k < 0)
+    throw sph::ConfigError(cfg.source, "phases." + name,
+                           "this validation case needs a phase [phases." + name + "]");
+  return k;
+}
+
+namespace {
+
+template <class K>
+RunResult run_with(const Scene& scene, const Options& opt, const std::string& dir, Real interval,
+                   const Sampler& sample, const K& kernel) {
+  using clock = std::chrono::steady_clock;
+  const auto t0 = clock::now();
+  const sph::SceneConfig& cfg = scene.cfg;
+  sph::Simulation<2, K> sim(cfg, kernel);
+  const auto& p = sim.particles();
+  sph::RunFolder folder(cfg, dir, opt.command_line, p.size());
+  sph::ProgressLine progress(cfg.time.start, cfg.time.end, cfg.time.progress_interval, !opt.quiet,
+                             scene.label.empty() ? "" : scene.label + ": ");
+  const Real t_end = cfg.time.end;
+  const Real eps = 1e-12 * std::max(Real(1), std::abs(t_end));
+  folder.record(sph::step_state(sim), p);
+  sample(sim.time(), p);
+  long k = 0;
+  while (sim.time() < t_end - eps) {
+    const Real t_next = std::min(t_end, cfg.time.start + static_cast<Real>(++k) * interval);
+    while (sim.time() < t_next - eps) {
+      sim.step(t_next);
+      if (!std::isfinite(sim.last_dt()) || sim.last_dt() <= 0)
+        throw std::runtime_error(fmt::format("{}time step collapsed to {} s at t = {} s, step {}",
+                                             scene.label.empty() ? "" : scene.label + ": ",
+                                             sim.last_dt(), sim.time(), sim.steps()));
+      folder.record(sph::step_state(sim), p);
+      progress.update(sph::step_state(sim));
+    }
+    sample(sim.time(), p);
+  }
+  RunResult r;
+  r.steps = sim.steps();
+  r.particles = p.size();
+  r.end_time = sim.time();
+  folder.finish(sph::step_state(sim), p, [&](sph::io::JsonObject& run) {
+    r.wall_time = std::chrono::duration<double>(clock::now() - t0).count();
+    r.snapshots = folder.snapshots();
+    run.set("wall_time_s", r.wall_time).set("steps", r.steps);
+    run.set("end_time_s", r.end_time).set("snapshots", r.snapshots);
+  });
+  return r;
+}
+
+}  // namespace
+
+RunResult run_sampled(const Scene& scene, const Options& opt, const std::string& dir, Real interval,
+                      const Sampler& sample) {
+  if (opt.threads > 0) omp_set_num_threads(opt.threads);
+  sph::prepare_output_dir(dir, true);  // a sub-folder of DIR, which was checked already
+  return sph::with_kernel<2>(scene.cfg.discretisation.kernel, scene.cfg.h(), [&](const auto& W) {
+    return run_with(scene, opt, dir, interval, sample, W);
+  });
+}
+
+std::vector<Real> top_profile(const sph::Particles<2>& p, Real x0, Real bin, int n, Real dx,
+                              const std::function<bool(int phase)>& selected) {
+  std::vector<Real> top(n, std::numeric_limits<Real>::quiet_NaN());
+  for (Index i = 0; i < p.size(); ++i) {
+    if (!p.is_fluid(i) || !selected(p.phase[i])) continue;
+    const Real s = (p.x[i][0] - x0) / bin;
+    if (!(s >= 0 && s < n)) continue;
+    Real& t = top[static_cast<int>(s)];
+    const Real y = p.x[i][1] + dx / 2;
+    if (std::isnan(t) || y > t) t = y;
+  }
+  return top;
+}
+
+PhaseMass phase_mass(const sph::Particles<2>& p, std::size_t phases) {
+  std::vector<std::vector<Real>> m(phases);
+  for (Index i = 0; i < p.size(); ++i)
+    if (p.is_fluid(i)) m[p.phase[i]].push_back(p.m[i]);
+  PhaseMass out;
+  for (auto& v : m) {
+    std::sort(v.begin(), v.end());
+    Real s = 0;
+    for (Real x : v) s += x;
+    out.count.push_back(static_cast<long>(v.size()));
+    out.mass.push_back(s);
+  }
+  return out;
+}
+
+std::string nest(const std::string& json) {
+  std::string out;
+  for (char c : json) {
+    out += c;
+    if (c == '\n') out += "  ";
+  }
+  return out;
+}
+
+std::string json_array(const std::vector<std::string>& items) {
+  if (items.empty()) return "[]";
+  std::string out = "[\n";
+  for (std::size_t k = 0; k < items.size(); ++k)
+    out += "  " + nest(items[k]) + (k + 1 < items.size() ? ",\n" : "\n");
+  return out + "]";
+}
+
+std::string json_numbers(const std::vector<Real>& v) {
+  std::string out = "[";
+  for (std::size_t k = 0; k < v.size(); ++k)
+    out += (k ? ", " : "") + (std::isfinite(v[k]) ? shortest(v[k]) : std::string("null"));
+  return out + "]";
+}
+
+sph::io::JsonObject summary_head(const std::string& name, const Options& opt) {
+  sph::io::JsonObject s;
+  s.set("case", name).set("program", "libsph validate").set("version", sph::io::version());
+  s.set("git_hash", sph::io::git_hash()).set("command_line", opt.command_line);
+  s.set("threads", omp_get_max_threads());
+  return s;
+}
+
+bool plot(const std::string& name, const Options& opt) {
+  const std::string python = "/usr/bin/python3";
+  const std::string script = std::string(SPH_SOURCE_DIR) + "/scripts/plot_validation.py";
+  auto warn = [&](const std::string& why) {
+    fmt::print(stderr, "validate: warning: no plots: {} (the data are written)\n", why);
+    return false;
+  };
+  if (!fs::exists(python)) return warn(python + " not found");
+  if (!fs::exists(script)) return warn(script + " not found");
+  auto quote = [](const std::string& s) {
+    std::string q = "'";
+    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+  };
+  const std::string cmd = python + " " + quote(script) + " " + name + " " + quote(opt.output) +
+                          (opt.quiet ? " -q" : "");
+  const int rc = std::system(cmd.c_str());
+  if (rc != 0) return warn(fmt::format("{} exited with status {}", script, rc));
+  return true;
+}
+
+void print_table(const std::vector<std::string>& header,
+                 const std::vector<std::vector<std::string>>& rows) {
+  std::vector<std::size_t> w(header.size());
+  for (std::size_t c = 0; c < header.size(); ++c) {
+    w[c] = header[c].size();
+    for (const auto& r : rows) w[c] = std::max(w[c], r[c].size());
+  }
+  auto line = [&](const std::vector<std::string>& cells) {
+    std::string s;
+    for (std::size_t c = 0; c < cells.size(); ++c)
+      s += fmt::format("{:<{}}", cells[c], w[c]) + (c + 1 < cells.size() ? "  " : "");
+    fmt::print("{}\n", s);
+  };
+  line(header);
+  std::size_t total = 0;
+  for (auto x : w) total += x + 2;
+  fmt::print("{}\n", std::string(total - 2, '-'));
+  for (const auto& r : rows) line(r);
+}
+
+}  // namespace validate
