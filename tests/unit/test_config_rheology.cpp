@@ -90,11 +90,17 @@ TEST_CASE("rheology keys are checked", "[config][rheology]") {
                        "10.0\ndp_matching = \"cone\"\n"));
     CHECK(e.find("compression_cone") != std::string::npos);
   }
-  SECTION("Drucker-Prager with water needs the pore-pressure model") {
+  SECTION("suspension model names") {
     const auto e =
         error_of(scene("[phases.water]\nc0 = 20.0\n[phases.sand]\nc0 = 20.0\nrheology = "
-                       "\"hbp\"\nviscosity_cap = 10.0\n"));
-    CHECK(e.find("pore-pressure") != std::string::npos);
-    CHECK(e.find("phases.sand.yield_criterion") != std::string::npos);
+                       "\"hbp\"\nviscosity_cap = 10.0\nsuspension_viscosity = \"einstein\"\n"));
+    CHECK(e.find("phases.sand.suspension_viscosity") != std::string::npos);
+    CHECK(e.find("vand") != std::string::npos);
+  }
+  SECTION("porosity range") {
+    const auto e = error_of(scene(
+        "[phases.sand]\nc0 = 20.0\nrheology = \"hbp\"\nviscosity_cap = 10.0\nporosity = 1.2\n"));
+    CHECK(e.find("phases.sand.porosity") != std::string::npos);
+    CHECK(e.find("0.9") != std::string::npos);
   }
 }

@@ -45,6 +45,22 @@ Model<2> make_model(const SceneConfig& cfg) {
   m.gravity = cfg.gravity;
   m.h = cfg.h();
   m.dx = cfg.discretisation.dx;
+  // The first Newtonian phase fills the pores of every sediment bed (docs/theory.md section 11).
+  for (std::size_t k = 0; k < cfg.phases.size() && m.pore_phase < 0; ++k)
+    if (cfg.phases[k].rheology == "newtonian") m.pore_phase = static_cast<int>(k);
+  const Real rho_pore = m.pore_phase >= 0 ? cfg.phases[m.pore_phase].rho0 : 0;
+  const Real g = std::abs(cfg.gravity[1]);
+  for (std::size_t k = 0; k < cfg.phases.size(); ++k) {
+    const PhaseConfig& ph = cfg.phases[k];
+    PhaseRheology& r = m.rheology[k];
+    if (!r.hbp) continue;
+    r.porosity = ph.porosity;
+    r.p_eff_floor = ph.effective_pressure_floor * m.dx * std::max(ph.rho0 - rho_pore, Real(0)) * g;
+    r.suspension =
+        m.pore_phase >= 0 && ph.suspension_viscosity == "vand" && ph.suspension_fraction > 0;
+    r.suspension_fraction = ph.suspension_fraction;
+    if (m.pore_phase >= 0) r.vand.mu_fluid = cfg.phases[m.pore_phase].dynamic_viscosity;
+  }
   m.diffusion = diffusion_of(cfg.numerics.density_diffusion);
   m.delta = cfg.numerics.delta;
   m.alpha_av = cfg.numerics.artificial_viscosity;

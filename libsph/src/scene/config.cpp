@@ -188,7 +188,8 @@ const std::vector<SchemaTable>& schema() {
        "[phases.NAME]",
        {"rho0", "c0", "dynamic_viscosity", "rheology", "power_index", "papanastasiou_m",
         "viscosity_cap", "yield_criterion", "yield_stress", "friction_angle", "cohesion",
-        "dp_matching"}},
+        "dp_matching", "effective_pressure_floor", "porosity", "suspension_viscosity",
+        "suspension_fraction"}},
       {"blocks", "[[blocks]]", {"phase", "min", "max", "velocity", "hydrostatic"}},
       {"walls", "[[walls]]", {"shape", "min", "max", "layers", "open_top", "velocity"}},
       {"gates", "[[gates]]", {"min", "max", "remove_time"}},
@@ -713,9 +714,11 @@ void read_phases(const Context& ctx, toml::table& root, SceneConfig& cfg) {
     p.c0 = t.real("c0", std::nullopt, left_open(0, 1e5), "m/s");
     p.dynamic_viscosity = t.real("dynamic_viscosity", 1e-3, closed(0, 1e6), "Pa s");
     p.rheology = t.choice("rheology", {"newtonian", "hbp"});
-    static const char* const hbp_keys[] = {"power_index",     "papanastasiou_m", "viscosity_cap",
-                                           "yield_criterion", "yield_stress",    "friction_angle",
-                                           "cohesion",        "dp_matching"};
+    static const char* const hbp_keys[] = {
+        "power_index",     "papanastasiou_m",      "viscosity_cap",
+        "yield_criterion", "yield_stress",         "friction_angle",
+        "cohesion",        "dp_matching",          "effective_pressure_floor",
+        "porosity",        "suspension_viscosity", "suspension_fraction"};
     if (p.rheology == "hbp") {
       p.power_index = t.real("power_index", 1.0, closed(0.2, 2.0), "");
       p.papanastasiou_m = t.real("papanastasiou_m", 100.0, closed(0, 1e6), "s");
@@ -725,6 +728,11 @@ void read_phases(const Context& ctx, toml::table& root, SceneConfig& cfg) {
       p.friction_angle = t.real("friction_angle", 30.0, closed(0, 60), "deg");
       p.cohesion = t.real("cohesion", 0.0, closed(0, 1e7), "Pa");
       p.dp_matching = t.choice("dp_matching", {"plane_strain", "compression_cone", "mohr_coulomb"});
+      // Default: half a spacing in scenes with pore water, none in dry scenes (set below).
+      p.effective_pressure_floor = t.real("effective_pressure_floor", -1.0, closed(0, 10), "dx");
+      p.porosity = t.real("porosity", 0.4, closed(0, 0.9), "");
+      p.suspension_viscosity = t.choice("suspension_viscosity", {"vand", "none"});
+      p.suspension_fraction = t.real("suspension_fraction", 0.5, closed(0, 1), "");
     } else {
       for (const char* k : hbp_keys)
         if (const toml::node* n = tbl->get(k))
@@ -734,16 +742,14 @@ void read_phases(const Context& ctx, toml::table& root, SceneConfig& cfg) {
     }
     cfg.phases.push_back(std::move(p));
   }
-  // Drucker-Prager needs the effective (skeleton) pressure; with pore water that needs the
-  // pore-pressure model, which is not implemented yet.
   bool water = false;
   for (const auto& ph : cfg.phases) water |= ph.rheology == "newtonian";
-  for (const auto& ph : cfg.phases)
-    if (ph.rheology == "hbp" && ph.yield_criterion == "drucker_prager" && water)
-      ctx.fail(phases.get(ph.name), "phases." + ph.name + ".yield_criterion",
-               "yield_criterion = \"drucker_prager\" with a Newtonian (water) phase in the scene "
-               "needs the pore-pressure model, which is not implemented yet: use a dry scene or "
-               "yield_criterion = \"constant\"");
+  for (auto& ph : cfg.phases)
+    if (ph.effective_pressure_floor < 0) {
+      ph.effective_pressure_floor = water ? 0.5 : 0.0;
+      phases[ph.name].as_table()->insert_or_assign("effective_pressure_floor",
+                                                   ph.effective_pressure_floor);
+    }
 }
 
 /// Checks that [lo, hi] of entry `t` is inside the domain (tolerance kTol).

@@ -6,6 +6,7 @@
 #include <sph/eos/tait.hpp>
 #include <sph/rheology/drucker_prager.hpp>
 #include <sph/rheology/herschel_bulkley_papanastasiou.hpp>
+#include <sph/rheology/vand_suspension.hpp>
 #include <vector>
 
 namespace sph {
@@ -37,7 +38,14 @@ struct PhaseRheology {
   HerschelBulkleyPapanastasiou hb;  ///< used when hbp
   bool drucker_prager = false;      ///< yield stress from DP (else the constant tau_y)
   DruckerPrager dp;
-  Real tau_y = 0;  ///< [Pa] constant yield stress
+  Real tau_y = 0;        ///< [Pa] constant yield stress
+  Real p_eff_floor = 0;  ///< [Pa] lower bound of the effective pressure (bed-surface noise)
+  Real porosity = 0;     ///< [-] pore volume fraction of a saturated sediment particle
+  /// Suspension of entrained sediment (scenes with pore water): a particle whose kernel-weighted
+  /// sediment fraction phi is below suspension_fraction takes the Vand viscosity at c = (1-n) phi.
+  bool suspension = false;
+  Real suspension_fraction = 0.5;  ///< [-]
+  VandSuspension vand;
   /// Yield stress [Pa] at mean effective pressure p_eff [Pa].
   Real yield_stress(Real p_eff) const noexcept {
     return drucker_prager ? dp.yield_stress(p_eff) : tau_y;
@@ -57,6 +65,17 @@ struct Model {
   Real alpha_av = 0;  ///< Monaghan artificial viscosity alpha [-]; 0 = off
   ViscosityOperator viscosity = ViscosityOperator::morris;
   BoundaryMethod boundary = BoundaryMethod::adami;
+  int pore_phase = -1;  ///< the Newtonian phase filling the pores of sediment beds; -1: dry
+
+  /// True if phase k is a sediment (Drucker-Prager) phase.
+  bool is_sediment(int k) const noexcept { return rheology[k].hbp && rheology[k].drucker_prager; }
+  /// True if a sediment phase sits in pore water (the effective pressure needs the pore model).
+  bool saturated_sediment() const noexcept {
+    if (pore_phase < 0) return false;
+    for (std::size_t k = 0; k < rheology.size(); ++k)
+      if (is_sediment(static_cast<int>(k))) return true;
+    return false;
+  }
 
   Real eta2() const noexcept { return Real(0.01) * h * h; }  ///< regularisation of 1/r^2 [m^2]
   bool viscous() const noexcept {

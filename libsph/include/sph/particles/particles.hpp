@@ -31,6 +31,7 @@ class Particles {
   // Optional fields: empty unless enabled.
   std::vector<Mat<D>> tau;  ///< viscous (deviatoric) stress [Pa]  (strain-rate viscosity)
   std::vector<Real> eta;    ///< apparent dynamic viscosity [Pa s]  (non-Newtonian phases)
+  std::vector<Real> p_eff;  ///< mean effective (skeleton) pressure [Pa]  (Drucker-Prager phases)
   std::vector<Vec<D>> vw;   ///< wall ghost velocity for no-slip [m/s] (dummy-particle walls)
   std::vector<Vec<D>>
       wall_normal;               ///< unit normal of the wall surface, into the fluid (dummy walls)
@@ -73,6 +74,14 @@ class Particles {
     resize_scratch();
   }
   bool has_apparent_viscosity() const noexcept { return eta_on_; }
+  /// Per-particle effective pressure p' that sets the yield stress, written as "p_eff".
+  void enable_effective_pressure() {
+    if (peff_on_) return;
+    reg_.add("p_eff", p_eff, FieldRole::scratch, true);
+    peff_on_ = true;
+    resize_scratch();
+  }
+  bool has_effective_pressure() const noexcept { return peff_on_; }
   bool has_wall_velocity() const noexcept { return vw_on_; }
 
   Index size() const noexcept { return static_cast<Index>(x.size()); }
@@ -132,10 +141,11 @@ class Particles {
     rho0.resize(n);
     if (tau_on_) tau.resize(n, Mat<D>::Zero());
     if (eta_on_) eta.resize(n, 0);
+    if (peff_on_) p_eff.resize(n, 0);
     if (vw_on_) vw.resize(n, Vec<D>::Zero());
   }
   FieldRegistry reg_;
-  bool tau_on_ = false, vw_on_ = false, eta_on_ = false;
+  bool tau_on_ = false, vw_on_ = false, eta_on_ = false, peff_on_ = false;
 };
 
 }  // namespace sph

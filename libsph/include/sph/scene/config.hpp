@@ -68,6 +68,12 @@ struct PhaseConfig {
   Real cohesion = 0;         ///< [Pa] c for Drucker-Prager, [0, 1e7]
   std::string dp_matching =
       "plane_strain";  ///< "plane_strain" | "compression_cone" | "mohr_coulomb"
+  /// [dx] p' >= floor * dx * (rho0 - rho0_water) |g|: the buoyant weight of that depth, [0, 10]
+  Real effective_pressure_floor = 0.5;
+  Real porosity = 0.4;                        ///< [-] pore fraction of the sediment, [0, 0.9]
+  std::string suspension_viscosity = "vand";  ///< "vand" | "none" (scenes with pore water)
+  Real suspension_fraction = 0.5;             ///< [-] kernel sediment fraction below which
+                                              ///< a particle is suspended, [0, 1]
 };
 
 /// [[blocks]]: a rectangle filled with fluid particles on a dx lattice.

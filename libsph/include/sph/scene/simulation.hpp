@@ -43,6 +43,10 @@ class Simulation {
                                   " with h = " + std::to_string(cfg.h()) + " m");
     if (model_.viscous() && model_.viscosity == ViscosityOperator::strain_rate) p_.enable_stress();
     if (model_.non_newtonian()) p_.enable_apparent_viscosity();
+    for (std::size_t k = 0; k < model_.rheology.size(); ++k)
+      if (model_.is_sediment(static_cast<int>(k))) p_.enable_effective_pressure();
+    if (model_.saturated_sediment())
+      pore_ = PorePressureColumns<D>(cfg.domain.min[0], cfg.domain.max[0], model_.dx, model_.h);
     if (model_.boundary == BoundaryMethod::adami) p_.enable_wall_velocity();
     fill_particles(cfg, model_, p_);
     control_.fixed = cfg.numerics.time_step == "fixed";
@@ -88,7 +92,14 @@ class Simulation {
       if (model_.boundary == BoundaryMethod::adami) dummy_wall_state(grid_, p_, W_, model_);
     });
     const bool apparent = p_.has_apparent_viscosity();
-    if (apparent) timed(times_.rheology, [&] { apparent_viscosity(grid_, p_, W_, model_); });
+    if (apparent)
+      timed(times_.rheology, [&] {
+        const bool saturated = model_.saturated_sediment();
+        if (saturated)
+          pore_.update(p_, model_, model_.pore_phase,
+                       [&](int k) SPH_INLINE { return model_.is_sediment(k); });
+        apparent_viscosity(grid_, p_, W_, model_, saturated ? &pore_ : nullptr);
+      });
     if (p_.has_stress()) timed(times_.stress, [&] { viscous_stress(grid_, p_, W_, model_); });
     timed(times_.rates, [&] {
       if (apparent)
@@ -104,6 +115,8 @@ class Simulation {
   const Model<D>& model() const noexcept { return model_; }
   const SceneConfig& config() const noexcept { return cfg_; }
   const K& kernel() const noexcept { return W_; }
+  /// The pore-pressure columns of the last evaluation (scenes with a saturated sediment bed).
+  const PorePressureColumns<D>& pore_pressure() const noexcept { return pore_; }
   Real time() const noexcept { return t_; }
   Real last_dt() const noexcept { return dt_; }
   DtLimit last_limit() const noexcept { return limit_.limit; }
@@ -141,6 +154,7 @@ class Simulation {
   K W_;
   Particles<D> p_;
   CellGrid<D> grid_;
+  PorePressureColumns<D> pore_;
   TimeStepControl control_;
   StepLimit limit_{0, DtLimit::cfl};
   Real t_ = 0, dt_ = 0;

@@ -2,37 +2,73 @@
 /// Apparent viscosity of every fluid particle (only in scenes with a non-Newtonian phase):
 /// Newtonian phases keep their mu; HBP phases get eta(gdot, tau_y) from the particle's shear
 /// rate gdot = sqrt(2 e:e) (plane strain, e_zz = -tr(grad v)/3 included) and yield stress
-/// tau_y(p'), p' the mean effective pressure. Dry scenes (no Newtonian phase) have no pore
-/// water, so p' = max(p, 0); scenes with water need the pore-pressure model (not yet).
+/// tau_y(p'), p' the mean effective pressure: p - p_pore with the column pore-pressure model in
+/// scenes with pore water, p itself in dry scenes, never below the phase's floor. Entrained
+/// sediment (kernel sediment fraction below the phase's suspension_fraction, scenes with pore
+/// water) is a suspension with the Vand viscosity. docs/theory.md sections 9 and 11.
 /// With the strain-rate viscous operator it also writes tau_i = 2 eta_i e_i of fluid particles
 /// from the same velocity gradient, so viscous_stress only has the walls left to do.
 #include <sph/core/model.hpp>
 #include <sph/neighbors/cell_grid.hpp>
+#include <sph/terms/pore_pressure.hpp>
 #include <sph/terms/viscous_stress.hpp>
 
 namespace sph {
 
+/// Kernel-weighted volume fraction of phase `phase` around fluid particle i (Shepard form,
+/// fluid neighbours only, i included): 1 inside a bed, about 0.6 on its surface.
 template <int D, class K>
-void apparent_viscosity(const CellGrid<D>& grid, Particles<D>& p, const K& W,
-                        const Model<D>& model) {
+Real phase_fraction(const CellGrid<D>& grid, const Particles<D>& p, const K& W, Index i,
+                    int phase) {
+  const Real self = p.m[i] / p.rho[i] * W.w(0);
+  Real same = self, all = self;
+  grid.for_each_neighbor(p.x, i, [&](Index j, const Vec<D>&, Real r) SPH_INLINE {
+    if (!p.is_fluid(j)) return;
+    const Real vw = p.m[j] / p.rho[j] * W.w(r);
+    all += vw;
+    if (p.phase[j] == phase) same += vw;
+  });
+  return same / all;
+}
+
+/// `pore`: the column pore-pressure model, updated this evaluation (nullptr in dry scenes).
+template <int D, class K>
+void apparent_viscosity(const CellGrid<D>& grid, Particles<D>& p, const K& W, const Model<D>& model,
+                        const PorePressureColumns<D>* pore = nullptr) {
   const Index n = p.size();
+  const bool stress = p.has_stress();  // the strain-rate operator needs tau from the same gv
+  const bool write_peff = p.has_effective_pressure();
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
     if (!p.is_fluid(i)) continue;
-    const PhaseRheology& r = model.rheology[p.phase[i]];
-    const bool stress = p.has_stress();  // the strain-rate operator needs tau from the same gv
+    const int ph = p.phase[i];
+    const PhaseRheology& r = model.rheology[ph];
     if (!r.hbp && !stress) {
-      p.eta[i] = model.mu[p.phase[i]];
+      p.eta[i] = model.mu[ph];
+      continue;
+    }
+    Real phi = 1;
+    if (r.hbp && r.suspension) phi = phase_fraction(grid, p, W, i, ph);
+    const bool suspended = phi < r.suspension_fraction;
+    if (suspended && !stress) {
+      p.eta[i] = r.vand.viscosity((1 - r.porosity) * phi);
+      if (write_peff) p.p_eff[i] = 0;
       continue;
     }
     const Mat<D> gv = velocity_gradient(grid, p, W, i);
     const Mat<D> e = deviatoric_strain_rate(gv);
-    if (r.hbp) {
+    if (suspended) {
+      p.eta[i] = r.vand.viscosity((1 - r.porosity) * phi);
+      if (write_peff) p.p_eff[i] = 0;
+    } else if (r.hbp) {
       const Real gdot = shear_rate(e, -gv.trace() / 3);
-      const Real p_eff = std::max(p.p[i], Real(0));
+      Real p_eff = p.p[i];
+      if (pore && r.drucker_prager) p_eff -= pore->pore_pressure(p.x[i]);
+      p_eff = std::max(p_eff, r.p_eff_floor);
+      if (write_peff) p.p_eff[i] = p_eff;
       p.eta[i] = r.hb.eta(gdot, r.yield_stress(p_eff));
     } else {
-      p.eta[i] = model.mu[p.phase[i]];
+      p.eta[i] = model.mu[ph];
     }
     if (stress) p.tau[i] = (2 * p.eta[i]) * e;
   }

@@ -1,0 +1,95 @@
+#pragma once
+/// Pore-water pressure in a saturated sediment bed, by vertical columns (PHYSICS.md 1, option a;
+/// docs/theory.md section 11). In each column of width dx the bed surface is half a spacing above
+/// the highest sediment particle; the water pressure there is measured from the water particles
+/// just above it (within 2h, extrapolated hydrostatically to the surface, averaged over the column
+/// and its two neighbours), so a pressurised flow above the bed (a submerged deck) is seen as it
+/// is. Below the surface the pore water is hydrostatic:
+///   p_pore(x, y) = p_w,top + rho_w g (z_surface - y),
+/// and the effective (skeleton) pressure of a sediment particle is p' = p - p_pore. A column with
+/// no water above its bed is dry: p_w,top = 0. Gravity is taken along -y.
+/// O(N) and serial; the buffers are sized once, nothing is allocated in the step.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sph/core/model.hpp>
+#include <sph/particles/particles.hpp>
+#include <vector>
+
+namespace sph {
+
+template <int D>
+class PorePressureColumns {
+ public:
+  PorePressureColumns() = default;
+  /// Columns of width dx [m] over [x_min, x_max] [m]; a smoothing length h [m] sets the band of
+  /// water particles that measure the pressure at the bed surface.
+  PorePressureColumns(Real x_min, Real x_max, Real dx, Real h)
+      : x0_(x_min), dx_(dx), band_(2 * h + dx / 2) {
+    const auto n = static_cast<std::size_t>(std::ceil((x_max - x_min) / dx)) + 1;
+    top_.assign(n, kNone);
+    sum_.assign(n, 0);
+    count_.assign(n, 0);
+    p_top_.assign(n, 0);
+  }
+
+  /// Bed surface and the water pressure on it, per column, from the current particles.
+  /// `is_sediment(phase)` says which phases form the bed; `water` is the pore-fluid phase.
+  template <class IsSediment>
+  void update(const Particles<D>& p, const Model<D>& model, int water, IsSediment is_sediment) {
+    std::fill(top_.begin(), top_.end(), kNone);
+    std::fill(sum_.begin(), sum_.end(), Real(0));
+    std::fill(count_.begin(), count_.end(), 0);
+    const Index n = p.size();
+    for (Index i = 0; i < n; ++i)
+      if (p.is_fluid(i) && is_sediment(p.phase[i])) {
+        Real& t = top_[column(p.x[i][0])];
+        t = std::max(t, p.x[i][D - 1] + dx_ / 2);
+      }
+    const Real g = -model.gravity[D - 1];
+    rho_w_ = model.eos[water].rho0;
+    g_ = g;
+    for (Index j = 0; j < n; ++j) {
+      if (!p.is_fluid(j) || p.phase[j] != water) continue;
+      const std::size_t k = column(p.x[j][0]);
+      const Real above = p.x[j][D - 1] - top_[k];
+      if (top_[k] == kNone || above < 0 || above > band_) continue;
+      sum_[k] += p.p[j] + rho_w_ * g * above;
+      ++count_[k];
+    }
+    const std::size_t nc = top_.size();
+    for (std::size_t k = 0; k < nc; ++k) {
+      Real s = 0;
+      int c = 0;
+      for (std::size_t q = (k > 0 ? k - 1 : 0); q <= std::min(k + 1, nc - 1); ++q) {
+        s += sum_[q];
+        c += count_[q];
+      }
+      p_top_[k] = c > 0 ? s / c : 0;
+    }
+  }
+
+  /// Pore-water pressure [Pa] at a point inside the bed (the column of x must hold sediment).
+  Real pore_pressure(const Vec<D>& x) const noexcept {
+    const std::size_t k = column(x[0]);
+    if (top_[k] == kNone) return 0;
+    return p_top_[k] + rho_w_ * g_ * (top_[k] - x[D - 1]);
+  }
+  /// Bed surface height [m] of the column holding x, or -infinity if it holds no sediment.
+  Real bed_surface(Real x) const noexcept { return top_[column(x)]; }
+  /// Water pressure [Pa] on the bed surface of the column holding x.
+  Real surface_pressure(Real x) const noexcept { return p_top_[column(x)]; }
+
+ private:
+  static constexpr Real kNone = -std::numeric_limits<Real>::infinity();
+  std::size_t column(Real x) const noexcept {
+    const Real s = (x - x0_) / dx_;
+    const auto last = static_cast<Real>(top_.size() - 1);
+    return static_cast<std::size_t>(s > 0 ? std::min(s, last) : 0);  // NaN -> column 0
+  }
+  Real x0_ = 0, dx_ = 1, band_ = 0, rho_w_ = 0, g_ = 0;
+  std::vector<Real> top_, sum_, p_top_;
+  std::vector<int> count_;
+};
+
+}  // namespace sph
