@@ -1,0 +1,89 @@
+// Saturated-sediment pieces: the Vand suspension viscosity, the column pore-pressure model on a
+// bed at hydrostatic rest, and that a water-only scene allocates no sediment fields.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <sph/kernels/kernels.hpp>
+#include <sph/rheology/vand_suspension.hpp>
+#include <sph/scene/simulation.hpp>
+#include <sph/terms/apparent_viscosity.hpp>
+#include <sph/terms/pore_pressure.hpp>
+
+using namespace sph;
+
+TEST_CASE("Vand: the carrier viscosity at c = 0, Einstein's 1 + 2.5 c when dilute", "[sediment]") {
+  const VandSuspension v{1e-3};
+  CHECK(v.viscosity(0) == 1e-3);
+  for (Real c : {1e-4, 1e-3}) {
+    // mu/mu_f = 1 + 2.5 c + O(c^2): the c^2 coefficient is 2.5^2/2 + 2.5 (39/64) = 4.65.
+    const Real rel = v.viscosity(c) / 1e-3 - (1 + 2.5 * c);
+    CHECK(rel == Approx(4.65 * c * c).epsilon(0.01));
+  }
+  // Vand's table value: c = 0.3 gives exp(0.75 / 0.8172) = 2.504 (a textbook check).
+  CHECK(v.viscosity(0.3) / 1e-3 == Approx(std::exp(0.75 / (1 - 0.3 * 39.0 / 64))).epsilon(1e-14));
+}
+
+namespace {
+const char* bed_scene = R"(
+[domain]
+min = [-0.05, -0.05]
+max = [0.25, 0.4]
+[time]
+end = 0.1
+[discretisation]
+dx = 0.01
+[phases.water]
+c0 = 15.0
+[phases.sand]
+rho0 = 1900.0
+c0 = 15.0
+rheology = "hbp"
+viscosity_cap = 100.0
+[[blocks]]
+phase = "sand"
+min = [0.0, 0.0]
+max = [0.2, 0.1]
+[[blocks]]
+phase = "water"
+min = [0.0, 0.1]
+max = [0.2, 0.3]
+[[walls]]
+shape = "tank"
+min = [0.0, 0.0]
+max = [0.2, 0.35]
+)";
+}  // namespace
+
+TEST_CASE("column pore pressure of a bed at hydrostatic rest is rho_w g (H - y)", "[sediment]") {
+  const auto cfg = parse_scene_config(bed_scene, "bed");
+  Simulation<2, CubicSpline<2>> sim(cfg, CubicSpline<2>(cfg.h()));
+  sim.compute_rates();  // the pore pressure and p' of the initial (hydrostatic) state
+  const auto& p = sim.particles();
+  const auto& pore = sim.pore_pressure();
+  const Real g = 9.81, dx = 0.01;
+  const Real p_surface = 1000 * g * 0.2;  // the water column on the bed, Tait-exact at rest
+  int n = 0;
+  for (Index i = 0; i < p.size(); ++i) {
+    if (!p.is_fluid(i) || p.phase[i] != 1) continue;
+    ++n;
+    REQUIRE(pore.bed_surface(p.x[i][0]) == Approx(0.1).margin(1e-12));
+    // The water particles' pressure follows from their hydrostatic density exactly, and the
+    // extrapolation to the surface is exact: only round-off remains.
+    CHECK(pore.surface_pressure(p.x[i][0]) == Approx(p_surface).epsilon(1e-9));
+    CHECK(pore.pore_pressure(p.x[i]) == Approx(1000 * g * (0.3 - p.x[i][1])).epsilon(1e-9));
+    // p' = buoyant weight of the sand above, never below the half-spacing floor.
+    const Real expected = std::max(900 * g * (0.1 - p.x[i][1]), 0.5 * dx * 900 * g);
+    CHECK(p.p_eff[i] == Approx(expected).epsilon(1e-9));
+  }
+  CHECK(n == 200);
+}
+
+TEST_CASE("a water-only scene allocates no sediment fields", "[sediment]") {
+  const auto cfg = load_scene_config(std::string(SPH_SOURCE_DIR) + "/configs/dam_break.toml");
+  Simulation<2, CubicSpline<2>> sim(cfg, CubicSpline<2>(cfg.h()));
+  const auto& p = sim.particles();
+  CHECK_FALSE(p.has_apparent_viscosity());
+  CHECK_FALSE(p.has_effective_pressure());
+  CHECK(p.eta.empty());
+  CHECK(p.p_eff.empty());
+  CHECK_FALSE(sim.model().saturated_sediment());
+}
