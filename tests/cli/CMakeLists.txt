@@ -13,13 +13,8 @@ foreach(mode errors granular_collapse zech_dambreak flume_case2)
   if(mode STREQUAL errors)
     set(name "cli: validate: unknown case, bad --set, usage and folder errors")
   endif()
-  set(extra "")
-  if(mode MATCHES "zech_dambreak|flume_case2")
-    # Until the pore-pressure model lands: Drucker-Prager with water is refused by the parser.
-    set(extra --set phases.sand.yield_criterion=constant)
-  endif()
   add_test(NAME "${name}"
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_validate.sh $<TARGET_FILE:validate>
-      ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/validate_${mode} ${mode} ${extra})
+      ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/validate_${mode} ${mode})
   set_tests_properties("${name}" PROPERTIES LABELS cli ENVIRONMENT OMP_NUM_THREADS=1 TIMEOUT 120)
 endforeach()
