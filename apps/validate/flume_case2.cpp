@@ -15,14 +15,7 @@ constexpr Real kReferenceArrival = 2.2;  // [s] the paper's front arrival at the
 const std::vector<Real> kConvergenceDx = {0.003, 0.002, 0.0015};
 
 MobileBedSpec spec_of(const sph::SceneConfig& cfg) {
-  MobileBedSpec s;
-  s.x_gate = 1.25;
-  s.h0 = 0.1;
-  s.hb = 0.06;
-  s.floor_y = 0;
-  s.x_end = cfg.walls.empty() ? cfg.domain.max[0] : cfg.walls[0].max[0];
-  s.profile_times = {0.25, 0.5, 0.75, 1.0};
-  return s;
+  return mobile_bed_spec(cfg, {0.25, 0.5, 0.75, 1.0});
 }
 
 std::vector<Scene> scenes(const Options& opt) {
@@ -35,6 +28,7 @@ std::vector<Scene> scenes(const Options& opt) {
     s.cfg = load_case_scene(path, opt, {}, dx);
     require_phase(s.cfg, "water");
     require_phase(s.cfg, "sand");
+    spec_of(s.cfg);  // the bed and reservoir blocks exist
     s.parameter = s.cfg.discretisation.dx;
     s.folder = "dx_" + shortest(s.parameter);
     s.label = "dx = " + shortest(s.parameter) + " m";
@@ -98,6 +92,7 @@ void run(const Options& opt, const std::vector<Scene>& runs) {
     auto o = mobile_bed_summary(s, spec, r);
     o.set("folder", s.folder);
     o.set("trap_x_min_m", kXTrap).set("trap_y_max_m", spec.floor_y);
+    o.set("trap_floor_y_m", s.cfg.walls.empty() ? spec.floor_y : s.cfg.walls[0].min[1]);
     o.set("trap_sand_particles", trap.sand[last]);
     o.set("trap_mass_kg_per_m", trap.mass(last)).set("trap_mass_time_s", trap.t[last]);
     o.set("arrival_time_s", arrival).set("arrival_time_reference_s", kReferenceArrival);

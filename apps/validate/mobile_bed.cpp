@@ -2,7 +2,6 @@
 #include "mobile_bed.hpp"
 
 #include <algorithm>
-#include <sph/diag/front.hpp>
 
 namespace validate {
 
@@ -16,10 +15,11 @@ Real at(const std::vector<Real>& prof, Real bin, Real x) {
   return k >= 0 && k < static_cast<int>(prof.size()) ? prof[k] : kNaN;
 }
 
-Real lowest(const std::vector<Real>& prof) {
+/// The lowest finite value of a binned profile over [0, x_max).
+Real lowest(const std::vector<Real>& prof, Real bin, Real x_max) {
   Real m = kNaN;
-  for (Real v : prof)
-    if (std::isfinite(v) && !(m <= v)) m = v;
+  for (std::size_t k = 0; k < prof.size() && (k + 1) * bin <= x_max + 1e-9; ++k)
+    if (std::isfinite(prof[k]) && !(m <= prof[k])) m = prof[k];
   return m;
 }
 
@@ -37,6 +37,44 @@ Real front_at(const MobileBedRun& r, Real t) {
 }
 
 }  // namespace
+
+Real water_front(const sph::Particles<2>& p, Real x_gate, Real bin, int water, int sand,
+                 Real lifted_y) {
+  std::vector<char> occupied;
+  for (Index i = 0; i < p.size(); ++i) {
+    if (!p.is_fluid(i)) continue;
+    if (!(p.phase[i] == water || (p.phase[i] == sand && p.x[i][1] > lifted_y))) continue;
+    const Real s = (p.x[i][0] - x_gate) / bin;
+    if (!(s >= 0) || s > 1e7) continue;
+    const auto k = static_cast<std::size_t>(s);
+    if (k >= occupied.size()) occupied.resize(k + 1, 0);
+    occupied[k] = 1;
+  }
+  std::size_t k = 0;
+  while (k < occupied.size() && occupied[k]) ++k;
+  return x_gate + static_cast<Real>(k) * bin;
+}
+
+MobileBedSpec mobile_bed_spec(const sph::SceneConfig& cfg, std::vector<Real> times) {
+  const sph::BlockConfig *bed = nullptr, *water = nullptr;
+  for (const auto& b : cfg.blocks) {
+    if (!bed && b.phase == "sand") bed = &b;
+    if (!water && b.phase == "water") water = &b;
+  }
+  if (!bed || !water)
+    throw sph::ConfigError(cfg.source, "blocks",
+                           "this validation case needs a [[blocks]] entry of phase \"sand\" (the "
+                           "bed) and one of phase \"water\" (the reservoir)");
+  MobileBedSpec s;
+  s.x_gate = water->max[0];
+  s.floor_y = bed->min[1];
+  s.hb = bed->max[1] - bed->min[1];
+  s.h0 = water->max[1] - bed->max[1];
+  s.x_end = cfg.walls.empty() ? cfg.domain.max[0] : cfg.walls[0].max[0];
+  s.bed_x_end = bed->max[0];
+  s.profile_times = std::move(times);
+  return s;
+}
 
 std::vector<Real> profile_times(const MobileBedSpec& spec, Real t_end) {
   std::vector<Real> out;
@@ -64,7 +102,8 @@ MobileBedRun run_mobile_bed(const Scene& scene, const Options& opt, const Mobile
     }
     r.m1 = phase_mass(p, cfg.phases.size());
     r.t.push_back(t);
-    r.front.push_back(sph::front_position(p, spec.x_gate, r.bin, water));
+    r.front.push_back(
+        water_front(p, spec.x_gate, r.bin, water, sand, spec.floor_y + spec.hb + dx / 2));
     if (next_profile < times.size() && t >= times[next_profile] - 1e-9) {
       r.profile_t.push_back(times[next_profile++]);
       r.surface.push_back(
@@ -104,7 +143,7 @@ sph::io::JsonObject mobile_bed_summary(const Scene& scene, const MobileBedSpec& 
   o.set("dx_m", cfg.discretisation.dx).set("x_gate_m", spec.x_gate).set("h0_m", spec.h0);
   o.set("bed_thickness_m", spec.hb).set("floor_y_m", spec.floor_y);
   o.set("bed_top_m", spec.floor_y + spec.hb).set("profile_bin_m", r.bin);
-  o.set("profile_x_end_m", spec.x_end);
+  o.set("profile_x_end_m", spec.x_end).set("bed_x_end_m", spec.bed_x_end);
   std::vector<std::string> profiles;
   for (std::size_t j = 0; j < r.profile_t.size(); ++j) {
     const Real t = r.profile_t[j];
@@ -114,8 +153,8 @@ sph::io::JsonObject mobile_bed_summary(const Scene& scene, const MobileBedSpec& 
     q.set("ritter_x_m", ritter_front(spec, t));
     q.set("surface_at_gate_m", at(r.surface[j], r.bin, spec.x_gate));
     q.set("bed_at_gate_m", at(r.bed[j], r.bin, spec.x_gate));
-    q.set("lowest_bed_m", lowest(r.bed[j]));
-    q.set("deepest_erosion_m", spec.floor_y + spec.hb - lowest(r.bed[j]));
+    q.set("lowest_bed_m", lowest(r.bed[j], r.bin, spec.bed_x_end));
+    q.set("deepest_erosion_m", spec.floor_y + spec.hb - lowest(r.bed[j], r.bin, spec.bed_x_end));
     profiles.push_back(q.str());
   }
   o.set_raw("profiles", nest(json_array(profiles)));
@@ -143,7 +182,7 @@ void print_mobile_bed_table(const MobileBedSpec& spec, const MobileBedRun& r) {
   std::vector<std::vector<std::string>> rows;
   for (std::size_t j = 0; j < r.profile_t.size(); ++j) {
     const Real t = r.profile_t[j];
-    const Real lo = lowest(r.bed[j]);
+    const Real lo = lowest(r.bed[j], r.bin, spec.bed_x_end);
     rows.push_back({num(t, "{:.2f}"), num(front_at(r, t)), num(ritter_front(spec, t)),
                     num(at(r.surface[j], r.bin, spec.x_gate)),
                     num(at(r.bed[j], r.bin, spec.x_gate)), num(lo),

@@ -9,15 +9,21 @@
 namespace validate {
 
 struct MobileBedSpec {
-  Real x_gate = 0;                  ///< [m] gate position
-  Real h0 = 0;                      ///< [m] water depth above the bed upstream
-  Real hb = 0;                      ///< [m] bed thickness (the bed top is at floor_y + hb)
-  Real floor_y = 0;                 ///< [m] flume floor
-  Real x_end = 0;                   ///< [m] downstream end of the profiles (and the front)
+  Real x_gate = 0;     ///< [m] gate position
+  Real h0 = 0;         ///< [m] water depth above the bed upstream
+  Real hb = 0;         ///< [m] bed thickness (the bed top is at floor_y + hb)
+  Real floor_y = 0;    ///< [m] flume floor
+  Real x_end = 0;      ///< [m] downstream end of the profiles (and the front)
+  Real bed_x_end = 0;  ///< [m] downstream end of the bed (the lowest bed level is sought before it)
   Real interval = 0.01;             ///< [s] between front samples (front.csv rows)
   std::vector<Real> profile_times;  ///< [s] profile times (those <= end, then the end time)
   Real bin_dx = 2;                  ///< profile bin width in dx
 };
+
+/// The geometry of a scene's first sand block (the bed) and first water block (the reservoir):
+/// gate at the reservoir's downstream face, h0 = reservoir top - bed top, profiles to the end of
+/// the first wall's inner box. Throws ConfigError if the scene has no such blocks.
+MobileBedSpec mobile_bed_spec(const sph::SceneConfig& cfg, std::vector<Real> profile_times);
 
 /// What one run measured.
 struct MobileBedRun {
@@ -34,6 +40,15 @@ struct MobileBedRun {
 inline Real ritter_front(const MobileBedSpec& s, Real t, Real g = 9.81) {
   return s.x_gate + 2 * std::max(t, Real(0)) * std::sqrt(g * s.h0);
 }
+
+/// The water front downstream of the gate: bins of `bin` m from x_gate, each occupied if it holds
+/// a water particle or a sand particle lifted above the initial bed (centre above `lifted_y`);
+/// the front is the right edge of the contiguous run of occupied bins from the gate. Sand that
+/// the flow has lifted counts, so a sand ridge breaking the water surface at the bore does not cut
+/// the front short; the still bed ahead of the flow does not count. x_gate if the first bin is
+/// empty.
+Real water_front(const sph::Particles<2>& p, Real x_gate, Real bin, int water, int sand,
+                 Real lifted_y);
 
 /// The profile times of a run: the spec's times up to the end, then the end time if it is not
 /// one of them.

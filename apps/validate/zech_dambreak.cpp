@@ -9,14 +9,7 @@ namespace validate {
 namespace {
 
 MobileBedSpec spec_of(const sph::SceneConfig& cfg) {
-  MobileBedSpec s;
-  s.x_gate = 3.0;
-  s.h0 = 0.35;
-  s.hb = 0.125;
-  s.floor_y = 0;
-  s.x_end = cfg.walls.empty() ? cfg.domain.max[0] : cfg.walls[0].max[0];
-  s.profile_times = {0.25, 0.5, 0.75, 1.0, 1.25};
-  return s;
+  return mobile_bed_spec(cfg, {0.25, 0.5, 0.75, 1.0, 1.25});
 }
 
 std::vector<Scene> scenes(const Options& opt) {
@@ -26,6 +19,7 @@ std::vector<Scene> scenes(const Options& opt) {
   s.cfg = load_case_scene(scene_path(opt, "zech_dambreak"), opt, {});
   require_phase(s.cfg, "water");
   require_phase(s.cfg, "sand");
+  spec_of(s.cfg);  // the bed and reservoir blocks exist
   return {std::move(s)};
 }
 
