@@ -108,7 +108,7 @@ for res in s["results"]:
 zech_dambreak|flume_case2)
   out=$work/out
   if [ $mode = zech_dambreak ]; then
-    args=(--dx 0.025); run=$out/run; csvdir=$out; key=run
+    args=(--dx 0.02); run=$out/run; csvdir=$out; key=run
   else
     args=(--dx 0.01); run=$out/dx_0.01; csvdir=$run; key=runs
   fi
