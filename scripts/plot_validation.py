@@ -102,7 +102,7 @@ def profiles_plot(run_dir, out_png, title, spec, quiet):
         ax.plot([0, spec["x_gate_m"], spec["x_gate_m"]], [water_top, water_top, bed_top], "k:",
                 lw=0.8, label="initial")
         ax.axhline(bed_top, color="k", ls=":", lw=0.8)
-        ax.set_ylim(min(spec["floor_y_m"], 0), ymax)
+        ax.set_ylim(min(spec["floor_y_m"], spec.get("trap_floor_y_m", 0), 0) - 0.005, ymax)
         ax.set_ylabel("y [m]")
         ax.text(0.99, 0.85, f"t = {t} s", transform=ax.transAxes, ha="right", fontsize=8)
     axes[0, 0].set_title(title, fontsize=9)
@@ -112,18 +112,18 @@ def profiles_plot(run_dir, out_png, title, spec, quiet):
     save(fig, out_png, quiet)
 
 
-def front_plot(runs, out_png, title, quiet, arrival=None):
+def front_plot(runs, out_png, title, quiet, x_end, arrival=None):
     fig, ax = plt.subplots(figsize=(5, 3.6))
+    ax.axhline(x_end, color="0.3", lw=0.8, ls=":", label=f"flume end x = {x_end:g} m")
     for label, run_dir in runs:
         f = read_csv(os.path.join(run_dir, "front.csv"))
         ax.plot(f["time_s"], f["front_x_m"], label=f"SPH {label}".strip())
     ax.plot(f["time_s"], f["ritter_x_m"], "k--", lw=1, label="Ritter, dry bed")
     if arrival is not None:
-        x_end, t_ref = arrival
-        ax.axhline(x_end, color="0.5", lw=0.8)
-        ax.plot([t_ref], [x_end], "ks", label=f"paper: arrival {t_ref:g} s")
-    top = max(max(v for v in read_csv(os.path.join(d, "front.csv"))["front_x_m"]) for _, d in runs)
-    ax.set_ylim(top=top * 1.15 + 0.05)
+        x_trap, t_ref = arrival
+        ax.axhline(x_trap, color="0.5", lw=0.8)
+        ax.plot([t_ref], [x_trap], "ks", label=f"paper: arrival at the trap, {t_ref:g} s")
+    ax.set_ylim(top=x_end * 1.1)
     ax.set_xlabel("t [s]")
     ax.set_ylabel("water front x_f [m]")
     ax.set_title(title, fontsize=9)
@@ -137,7 +137,8 @@ def zech(d, quiet):
     profiles_plot(d, os.path.join(d, "profiles.png"),
                   f"flat-bed dam break (Spinewine & Zech 2007): dx = {spec['dx_m']:g} m, "
                   f"bins {spec['profile_bin_m']:g} m", spec, quiet)
-    front_plot([("", d)], os.path.join(d, "front.png"), "water front against Ritter", quiet)
+    front_plot([("", d)], os.path.join(d, "front.png"), "water front against Ritter", quiet,
+               spec["profile_x_end_m"])
 
 
 def flume(d, quiet):
@@ -149,6 +150,7 @@ def flume(d, quiet):
                   finest, quiet)
     labelled = [(f"dx = {r['dx_m'] * 1000:g} mm", os.path.join(d, r["folder"])) for r in runs]
     front_plot(labelled, os.path.join(d, "front.png"), "flume case 2: water front", quiet,
+               finest["profile_x_end_m"],
                arrival=(finest["trap_x_min_m"], finest["arrival_time_reference_s"]))
     fig, ax = plt.subplots(figsize=(5, 3.6))
     for label, run_dir in labelled:

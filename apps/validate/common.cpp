@@ -48,7 +48,7 @@ namespace {
 
 template <class K>
 RunResult run_with(const Scene& scene, const Options& opt, const std::string& dir, Real interval,
-                   const Sampler& sample, const K& kernel) {
+                   const Sampler& sample, const std::function<bool()>& done, const K& kernel) {
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
   const sph::SceneConfig& cfg = scene.cfg;
@@ -74,6 +74,7 @@ RunResult run_with(const Scene& scene, const Options& opt, const std::string& di
       progress.update(sph::step_state(sim));
     }
     sample(sim.time(), p);
+    if (done && done()) break;
   }
   RunResult r;
   r.steps = sim.steps();
@@ -91,11 +92,11 @@ RunResult run_with(const Scene& scene, const Options& opt, const std::string& di
 }  // namespace
 
 RunResult run_sampled(const Scene& scene, const Options& opt, const std::string& dir, Real interval,
-                      const Sampler& sample) {
+                      const Sampler& sample, const std::function<bool()>& done) {
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
   sph::prepare_output_dir(dir, true);  // a sub-folder of DIR, which was checked already
   return sph::with_kernel<2>(scene.cfg.discretisation.kernel, scene.cfg.h(), [&](const auto& W) {
-    return run_with(scene, opt, dir, interval, sample, W);
+    return run_with(scene, opt, dir, interval, sample, done, W);
   });
 }
 
@@ -183,6 +184,10 @@ bool plot(const std::string& name, const Options& opt) {
 
 void print_table(const std::vector<std::string>& header,
                  const std::vector<std::vector<std::string>>& rows) {
+  for (const auto& r : rows)
+    if (r.size() != header.size())
+      throw std::logic_error(
+          fmt::format("print_table: a row of {} cells under {} columns", r.size(), header.size()));
   std::vector<std::size_t> w(header.size());
   for (std::size_t c = 0; c < header.size(); ++c) {
     w[c] = header[c].size();

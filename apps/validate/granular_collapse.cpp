@@ -15,8 +15,11 @@ namespace {
 constexpr Real kL0 = 0.1;           // [m] column length
 constexpr Real kEnd = 1.2;          // [s] at rest by then (rms speed < 1% of sqrt(g H0))
 constexpr Real kCap = 2000;         // [Pa s] viscosity cap: the deposit stops (docs/validation.md)
-constexpr Real kDefaultDx = 0.005;  // [m] L0/20
+constexpr Real kDefaultDx = 0.004;  // [m] L0/25: the coarsest with all three inside the laws
 const std::vector<Real> kAspect = {0.5, 1.0, 2.0};
+constexpr Real kSample = 0.05;   // [s] between rest checks
+constexpr Real kRest = 0.0025;   // at rest: rms speed below 0.25% of sqrt(g H0) ...
+constexpr int kRestSamples = 3;  // ... at 3 samples in a row (0.1 s)
 
 Real law_short(Real a) { return 1.2 * a; }
 Real law_tall(Real a) { return 1.9 * std::pow(a, 2.0 / 3.0); }
@@ -52,6 +55,7 @@ std::vector<Scene> scenes(const Options& opt) {
 
 struct Result {
   Real a = 0, runout = 0, H_inf = 0, rms_speed = 0, tank_x = 0;
+  bool at_rest = false;
   PhaseMass m0, m1;
   RunResult run;
   std::vector<Real> profile;
@@ -69,27 +73,30 @@ void run(const Options& opt, const std::vector<Scene>& runs) {
     r.a = s.parameter;
     r.tank_x = s.cfg.walls.at(0).max[0];
     const std::size_t phases = s.cfg.phases.size();
-    const Real t_end = s.cfg.time.end;
+    // Sampled every 0.05 s; at rest (and stopped) once the rms speed has stayed below kRest
+    // sqrt(g H0) for kRestSamples samples in a row, else at the end time.
+    const Real rest_speed = kRest * std::sqrt(-s.cfg.gravity[1] * r.a * kL0);
+    int quiet_samples = 0;
     bool first = true;
-    r.run = run_sampled(s, opt, opt.output + "/" + s.folder, t_end - s.cfg.time.start,
-                        [&](Real, const sph::Particles<2>& p) {
-                          if (first) {  // the initial state
-                            first = false;
-                            r.m0 = phase_mass(p, phases);
-                            return;
-                          }
-                          r.m1 = phase_mass(p, phases);
-                          const Real lead = sph::leading_particle_x(p, 2 * dx);
-                          r.runout = (lead + dx / 2 - kL0) / kL0;
-                          for (Index i = 0; i < p.size(); ++i)
-                            if (p.is_fluid(i) && p.x[i][0] < dx)
-                              r.H_inf = std::max(r.H_inf, p.x[i][1] + dx / 2);
-                          const auto b = sph::fluid_budget(p, phases, sph::Vec2(s.cfg.gravity));
-                          Real mass = 0;
-                          for (Real m : b.mass) mass += m;
-                          r.rms_speed = std::sqrt(2 * b.kinetic / mass);
-                          r.profile = top_profile(p, 0, bin, nbins, dx, [](int) { return true; });
-                        });
+    r.run = run_sampled(
+        s, opt, opt.output + "/" + s.folder, kSample,
+        [&](Real t, const sph::Particles<2>& p) {
+          r.m1 = phase_mass(p, phases);
+          if (first) r.m0 = r.m1;
+          first = false;
+          r.runout = (sph::leading_particle_x(p, 2 * dx) + dx / 2 - kL0) / kL0;
+          r.H_inf = 0;
+          for (Index i = 0; i < p.size(); ++i)
+            if (p.is_fluid(i) && p.x[i][0] < dx) r.H_inf = std::max(r.H_inf, p.x[i][1] + dx / 2);
+          const auto b = sph::fluid_budget(p, phases, sph::Vec2(s.cfg.gravity));
+          Real mass = 0;
+          for (Real m : b.mass) mass += m;
+          r.rms_speed = std::sqrt(2 * b.kinetic / mass);
+          quiet_samples = t > s.cfg.time.start && r.rms_speed < rest_speed ? quiet_samples + 1 : 0;
+          r.at_rest = quiet_samples >= kRestSamples;
+          r.profile = top_profile(p, 0, bin, nbins, dx, [](int) { return true; });
+        },
+        [&] { return r.at_rest; });
     results.push_back(std::move(r));
   }
 
@@ -133,7 +140,9 @@ void run(const Options& opt, const std::vector<Scene>& runs) {
     o.set("envelope_min", lo).set("envelope_max", hi);
     o.set("inside_envelope", r.runout >= lo && r.runout <= hi);
     o.set("H_inf_over_L0", r.H_inf / kL0).set("H_inf_over_H0", r.H_inf / (r.a * kL0));
-    o.set("rms_speed_at_end_m_per_s", r.rms_speed);
+    o.set("rms_speed_at_end_m_per_s", r.rms_speed).set("at_rest", r.at_rest);
+    o.set("rest_criterion", fmt::format("rms speed below {} sqrt(g H0) at {} samples {} s apart",
+                                        shortest(kRest), kRestSamples, shortest(kSample)));
     o.set("tank_length_m", r.tank_x);
     o.set("deposit_reached_end_wall", kL0 * (1 + r.runout) > r.tank_x - 2 * dx);
     o.set("sediment_particles_initial", r.m0.count.at(0));
@@ -151,8 +160,8 @@ void run(const Options& opt, const std::vector<Scene>& runs) {
   summary.set_raw("results", nest(json_array(items)));
   summary.write(opt.output + "/summary.json");
 
-  fmt::print("granular_collapse: dx = {} m (L0/{:.0f}), t = {} s\n", shortest(dx), kL0 / dx,
-             shortest(results.front().run.end_time));
+  fmt::print("granular_collapse: dx = {} m (L0/{:.0f}); each run to rest or {} s\n", shortest(dx),
+             kL0 / dx, shortest(runs.front().cfg.time.end));
   std::vector<std::vector<std::string>> rows;
   for (const auto& r : results) {
     const Real lo = std::min(law_short(r.a), law_tall(r.a)),
@@ -161,10 +170,11 @@ void run(const Options& opt, const std::vector<Scene>& runs) {
         {shortest(r.a), fmt::format("{:.3f}", r.runout), fmt::format("{:.3f}", law_short(r.a)),
          fmt::format("{:.3f}", law_tall(r.a)), fmt::format("[{:.2f}, {:.2f}]", lo, hi),
          r.runout >= lo && r.runout <= hi ? "yes" : "no", fmt::format("{:.3f}", r.H_inf / kL0),
+         fmt::format("{:.2f}", r.run.end_time), r.at_rest ? "yes" : "no",
          fmt::format("{:.1e}", r.rms_speed), fmt::format("{:.0f}", r.run.wall_time)});
   }
   print_table({"a [-]", "runout [-]", "1.2 a [-]", "1.9 a^(2/3) [-]", "envelope [-]", "inside",
-               "H_inf/L0 [-]", "rms speed [m/s]", "wall [s]"},
+               "H_inf/L0 [-]", "t [s]", "at rest", "rms speed [m/s]", "wall [s]"},
               rows);
   plot("granular_collapse", opt);
 }

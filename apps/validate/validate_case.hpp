@@ -68,8 +68,9 @@ std::string shortest(double v);
 // --- running -------------------------------------------------------------------------------
 
 /// A run of one scene into its run folder, stopping exactly at t_start + k * interval
-/// (k = 0, 1, ...) and at the end time to call `sample(sim_time, particles)`. Returns the
-/// summary (steps, wall time, ...). Throws std::runtime_error if the time step collapses.
+/// (k = 0, 1, ...) and at the end time to call `sample(sim_time, particles)`; if `done` is given
+/// and returns true after a sample, the run ends there. Returns the summary (steps, wall time,
+/// ...). Throws std::runtime_error if the time step collapses.
 struct RunResult {
   long steps = 0;
   Index particles = 0;
@@ -79,7 +80,7 @@ struct RunResult {
 };
 using Sampler = std::function<void(Real time, const sph::Particles<2>& p)>;
 RunResult run_sampled(const Scene& scene, const Options& opt, const std::string& dir, Real interval,
-                      const Sampler& sample);
+                      const Sampler& sample, const std::function<bool()>& done = {});
 
 // --- measuring -----------------------------------------------------------------------------
 
