@@ -95,3 +95,16 @@ TEST_CASE("kernels are chosen by name", "[kernel]") {
   CHECK_THROWS_AS(with_kernel<2>("gauss", 0.1, [](const auto& W) { return W.h; }),
                   std::invalid_argument);
 }
+
+TEST_CASE("a kernel scaled to s h is the kernel built with s h (evolving h)", "[kernel]") {
+  const Real h = 0.013;
+  for (Real s : {0.9, 1.0, 1.03, 1.1}) {
+    const CubicSpline<2> W(h), Ws(s * h);
+    const WendlandC2<2> V(h), Vs(s * h);
+    for (Real q = 0.01; q < 2.3; q += 0.07) {
+      const Real r = q * h;
+      CHECK(scaled_grad_factor(W, r, s) == Approx(Ws.grad_factor(r)).epsilon(1e-12).margin(1e-9));
+      CHECK(scaled_grad_factor(V, r, s) == Approx(Vs.grad_factor(r)).epsilon(1e-12).margin(1e-9));
+    }
+  }
+}

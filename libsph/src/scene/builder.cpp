@@ -45,6 +45,7 @@ Model<2> make_model(const SceneConfig& cfg) {
   m.gravity = cfg.gravity;
   m.h = cfg.h();
   m.dx = cfg.discretisation.dx;
+  m.evolving_h = cfg.discretisation.evolving_h;
   // The first Newtonian phase fills the pores of every sediment bed (docs/theory.md section 11).
   for (std::size_t k = 0; k < cfg.phases.size() && m.pore_phase < 0; ++k)
     if (cfg.phases[k].rheology == "newtonian") m.pore_phase = static_cast<int>(k);

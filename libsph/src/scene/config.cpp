@@ -179,7 +179,7 @@ const std::vector<SchemaTable>& schema() {
        "[time]",
        {"start", "end", "output_interval", "timeseries_interval", "progress_interval"}},
       {"gravity", "[gravity]", {"g"}},
-      {"discretisation", "[discretisation]", {"dx", "h_over_dx", "kernel"}},
+      {"discretisation", "[discretisation]", {"dx", "h_over_dx", "kernel", "evolving_h"}},
       {"numerics",
        "[numerics]",
        {"integrator", "time_step", "dt", "cfl", "force_factor", "viscous_factor",
@@ -658,6 +658,7 @@ void read_discretisation(const Context& ctx, toml::table& root, SceneConfig& cfg
              Range{Bound{0, false, {}}, Bound{extent, false, "(the smallest domain extent)"}}, "m");
   c.h_over_dx = t.real("h_over_dx", 1.3, closed(0.9, 3.0), "");
   c.kernel = t.choice("kernel", {"cubic_spline", "wendland_c2"});
+  c.evolving_h = t.boolean("evolving_h", false);
 }
 
 void read_numerics(const Context& ctx, toml::table& root, SceneConfig& cfg) {

@@ -65,7 +65,9 @@ struct Model {
   Real alpha_av = 0;  ///< Monaghan artificial viscosity alpha [-]; 0 = off
   ViscosityOperator viscosity = ViscosityOperator::morris;
   BoundaryMethod boundary = BoundaryMethod::adami;
-  int pore_phase = -1;  ///< the Newtonian phase filling the pores of sediment beds; -1: dry
+  int pore_phase = -1;      ///< the Newtonian phase filling the pores of sediment beds; -1: dry
+  bool evolving_h = false;  ///< per-particle h_i = h (rho0 / rho_i)^(1/D), see smoothing_length
+  static constexpr Real h_ratio_max = 1.1;  ///< evolving h is clamped to [h / 1.1, 1.1 h]
 
   /// True if phase k is a sediment (Drucker-Prager) phase.
   bool is_sediment(int k) const noexcept { return rheology[k].hbp && rheology[k].drucker_prager; }

@@ -7,6 +7,16 @@
 
 namespace sph {
 
+/// grad_factor of kernel W with its smoothing length scaled by s (evolving h: s = h_ij / h):
+/// F(r; s h) = F(r / s; h) / s^(D + 2), exact for every kernel of the form h^-D f(r / h).
+template <int D, template <int> class K>
+SPH_INLINE Real scaled_grad_factor(const K<D>& W, Real r, Real s) noexcept {
+  const Real inv = 1 / s, inv2 = inv * inv;
+  Real f = W.grad_factor(r * inv) * inv2;
+  for (int d = 0; d < D; ++d) f *= inv;
+  return f;
+}
+
 /// Calls f(kernel) with the kernel type named `name`, constructed with smoothing length h.
 template <int D, class F>
 decltype(auto) with_kernel(const std::string& name, Real h, F&& f) {

@@ -32,6 +32,7 @@ class Particles {
   std::vector<Mat<D>> tau;  ///< viscous (deviatoric) stress [Pa]  (strain-rate viscosity)
   std::vector<Real> eta;    ///< apparent dynamic viscosity [Pa s]  (non-Newtonian phases)
   std::vector<Real> p_eff;  ///< mean effective (skeleton) pressure [Pa]  (Drucker-Prager phases)
+  std::vector<Real> h;      ///< per-particle smoothing length [m]  (evolving h)
   std::vector<Vec<D>> vw;   ///< wall ghost velocity for no-slip [m/s] (dummy-particle walls)
   std::vector<Vec<D>>
       wall_normal;               ///< unit normal of the wall surface, into the fluid (dummy walls)
@@ -82,6 +83,14 @@ class Particles {
     resize_scratch();
   }
   bool has_effective_pressure() const noexcept { return peff_on_; }
+  /// Per-particle smoothing length (evolving h), written as "h".
+  void enable_smoothing_length() {
+    if (h_on_) return;
+    reg_.add("h", h, FieldRole::scratch, true);
+    h_on_ = true;
+    resize_scratch();
+  }
+  bool has_smoothing_length() const noexcept { return h_on_; }
   bool has_wall_velocity() const noexcept { return vw_on_; }
 
   Index size() const noexcept { return static_cast<Index>(x.size()); }
@@ -142,10 +151,11 @@ class Particles {
     if (tau_on_) tau.resize(n, Mat<D>::Zero());
     if (eta_on_) eta.resize(n, 0);
     if (peff_on_) p_eff.resize(n, 0);
+    if (h_on_) h.resize(n, 0);
     if (vw_on_) vw.resize(n, Vec<D>::Zero());
   }
   FieldRegistry reg_;
-  bool tau_on_ = false, vw_on_ = false, eta_on_ = false, peff_on_ = false;
+  bool tau_on_ = false, vw_on_ = false, eta_on_ = false, peff_on_ = false, h_on_ = false;
 };
 
 }  // namespace sph

@@ -30,6 +30,9 @@ struct DiscretisationConfig {
   Real dx = 0.01;                       ///< [m] initial particle spacing, > 0
   Real h_over_dx = 1.3;                 ///< [-] smoothing length h = h_over_dx * dx, in [0.9, 3]
   std::string kernel = "cubic_spline";  ///< "cubic_spline" (seed eq. 3) | "wendland_c2"
+  /// h_i = h (rho0 / rho_i)^(1/D) per particle (seed eq. 4 in its consistent form), pairs use
+  /// (h_i + h_j) / 2; off: h constant. docs/theory.md section 1.
+  bool evolving_h = false;
 };
 
 /// [numerics]: integrator, time-step control and stabilisation terms.

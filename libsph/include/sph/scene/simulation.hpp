@@ -33,7 +33,9 @@ class Simulation {
       : cfg_(cfg),
         model_(make_model(cfg)),
         W_(kernel),
-        grid_(cfg.domain.min, cfg.domain.max, kernel.support(), cfg.domain.periodic_x),
+        grid_(cfg.domain.min, cfg.domain.max,
+              kernel.support() * (cfg.discretisation.evolving_h ? Model<D>::h_ratio_max : 1),
+              cfg.domain.periodic_x),
         t_(cfg.time.start) {
     static_assert(D == 2, "scenes are 2D");
     if (cfg.discretisation.kernel != K::name || std::abs(kernel.h - cfg.h()) > 1e-12 * cfg.h())
@@ -48,6 +50,7 @@ class Simulation {
     if (model_.saturated_sediment())
       pore_ = PorePressureColumns<D>(cfg.domain.min[0], cfg.domain.max[0], model_.dx, model_.h);
     if (model_.boundary == BoundaryMethod::adami) p_.enable_wall_velocity();
+    if (model_.evolving_h) p_.enable_smoothing_length();
     fill_particles(cfg, model_, p_);
     control_.fixed = cfg.numerics.time_step == "fixed";
     control_.dt_fixed = cfg.numerics.dt;
@@ -89,6 +92,7 @@ class Simulation {
   void compute_rates() {
     timed(times_.boundary, [&] {
       update_pressure(p_, model_);
+      if (model_.evolving_h) update_smoothing_length(p_, model_);
       if (model_.boundary == BoundaryMethod::adami) dummy_wall_state(grid_, p_, W_, model_);
     });
     const bool apparent = p_.has_apparent_viscosity();
@@ -102,10 +106,15 @@ class Simulation {
       });
     if (p_.has_stress()) timed(times_.stress, [&] { viscous_stress(grid_, p_, W_, model_); });
     timed(times_.rates, [&] {
-      if (apparent)
-        continuity_and_momentum<true>(grid_, p_, W_, model_);
+      const bool evolving = model_.evolving_h;
+      if (apparent && evolving)
+        continuity_and_momentum<true, true>(grid_, p_, W_, model_);
+      else if (apparent)
+        continuity_and_momentum<true, false>(grid_, p_, W_, model_);
+      else if (evolving)
+        continuity_and_momentum<false, true>(grid_, p_, W_, model_);
       else
-        continuity_and_momentum<false>(grid_, p_, W_, model_);
+        continuity_and_momentum<false, false>(grid_, p_, W_, model_);
     });
   }
 

@@ -15,6 +15,7 @@
 /// where the hydrostatic part rho_i^H - rho_j^H = rho_ij g . x_ij / c^2(rho_ij) (Fourtakas only).
 #include <sph/boundary/dummy_particles.hpp>
 #include <sph/core/model.hpp>
+#include <sph/kernels/kernels.hpp>
 #include <sph/neighbors/cell_grid.hpp>
 #include <sph/terms/viscous_stress.hpp>
 
@@ -22,7 +23,8 @@ namespace sph {
 
 /// ApparentViscosity: read the per-particle viscosity p.eta (scenes with a non-Newtonian phase)
 /// instead of the phase constants; a water-only scene compiles the loop without it.
-template <bool ApparentViscosity = false, int D, class K>
+/// EvolvingH: pairs use the kernel at h_ij = (h_i + h_j) / 2 from p.h.
+template <bool ApparentViscosity = false, bool EvolvingH = false, int D, class K>
 void continuity_and_momentum(const CellGrid<D>& grid, Particles<D>& p, const K& W,
                              const Model<D>& model) {
   const Index n = p.size();
@@ -34,6 +36,7 @@ void continuity_and_momentum(const CellGrid<D>& grid, Particles<D>& p, const K& 
   const bool hydro = model.diffusion == DensityDiffusion::fourtakas;
   const Real alpha = model.alpha_av;
   const Real h = model.h;
+  const Real inv_2h = Real(0.5) / h;
 
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
@@ -46,10 +49,12 @@ void continuity_and_momentum(const CellGrid<D>& grid, Particles<D>& p, const K& 
     const Tait& eos_i = model.eos[phi];
     const Real dcoef = 2 * model.delta * h * eos_i.c0;
     const Real mui = ApparentViscosity ? p.eta[i] : model.mu[phi];
+    const Real hi = EvolvingH ? p.h[i] : h;
     Real drho_v = 0, drho_d = 0;  // velocity-divergence and diffusion parts
     Vec<D> acc = Vec<D>::Zero();
     grid.for_each_neighbor(p.x, i, [&](Index j, const Vec<D>& xij, Real r) SPH_INLINE {
-      const Real F = W.grad_factor(r);
+      const Real F =
+          EvolvingH ? scaled_grad_factor(W, r, (hi + p.h[j]) * inv_2h) : W.grad_factor(r);
       const Vec<D> gW = F * xij;
       const Real rhoj = p.rho[j];
       const Real vj = p.m[j] / rhoj;

@@ -5,6 +5,7 @@
 ///   tau_i = 2 mu_i e_i   [Pa].
 /// u is the particle velocity, and for dummy wall particles the no-slip ghost velocity.
 #include <sph/core/model.hpp>
+#include <sph/kernels/kernels.hpp>
 #include <sph/neighbors/cell_grid.hpp>
 
 namespace sph {
@@ -20,9 +21,12 @@ template <int D, class K>
 Mat<D> velocity_gradient(const CellGrid<D>& grid, const Particles<D>& p, const K& W, Index i) {
   Mat<D> gv = Mat<D>::Zero();
   const Vec<D> ui = viscous_velocity(p, i);
+  const bool evolving = p.has_smoothing_length();
+  const Real hi = evolving ? p.h[i] : W.h, inv_2h = Real(0.5) / W.h;
   grid.for_each_neighbor(p.x, i, [&](Index j, const Vec<D>& xij, Real r) SPH_INLINE {
     const Real vj = p.m[j] / p.rho[j];
-    gv.noalias() += (vj * W.grad_factor(r)) * xij * (viscous_velocity(p, j) - ui).transpose();
+    const Real F = evolving ? scaled_grad_factor(W, r, (hi + p.h[j]) * inv_2h) : W.grad_factor(r);
+    gv.noalias() += (vj * F) * xij * (viscous_velocity(p, j) - ui).transpose();
   });
   return gv;
 }
