@@ -173,7 +173,12 @@ const std::vector<SchemaTable>& schema() {
       {"",
        "the top level",
        {"title", "domain", "time", "gravity", "discretisation", "numerics", "phases", "blocks",
-        "walls", "gates", "output", "diagnostics"}},
+        "walls", "gates", "output", "diagnostics", "bridge"}},
+      {"bridge",
+       "[bridge]",
+       {"water_phase", "sediment_phase", "reservoir_height", "reservoir_length", "bed_thickness",
+        "tailwater_depth", "deck_length", "opening_height", "deck_thickness", "gate_to_deck",
+        "downstream_length", "freeboard"}},
       {"domain", "[domain]", {"min", "max", "periodic_x"}},
       {"time",
        "[time]",
@@ -848,6 +853,89 @@ void read_gates(const Context& ctx, toml::table& root, SceneConfig& cfg) {
   }
 }
 
+/// [bridge]: the bridge-scour scene of the seed's section 4 as a template. Expands into
+/// [domain], [[blocks]] and [[walls]] (refused alongside it) in the paper's coordinates: x = 0 at
+/// the deck's upstream edge, y = 0 at the initial bed surface. docs/config.md, docs/bridge.md.
+void expand_bridge(const Context& ctx, toml::table& root, SceneConfig& cfg) {
+  if (!root.contains("bridge")) return;
+  for (const char* k : {"domain", "blocks", "walls", "gates"})
+    if (const toml::node* n = root.get(k))
+      ctx.fail(n, k,
+               fmt::format("[{}] cannot be given together with [bridge]: the bridge template "
+                           "generates the domain, blocks and walls (change them through the "
+                           "bridge.* keys)",
+                           k));
+  Table t(ctx, sub_table(ctx, root, "", "bridge"), "bridge", "[bridge]", "bridge");
+  BridgeConfig& b = cfg.bridge;
+  b.enabled = true;
+  b.water_phase = t.string("water_phase", std::string("water"));
+  b.sediment_phase = t.string("sediment_phase", std::string("sand"));
+  b.reservoir_height = t.real("reservoir_height", 1.5, left_open(0, 100), "m");
+  b.reservoir_length = t.real("reservoir_length", 20.0, left_open(0, 1000), "m");
+  b.bed_thickness = t.real("bed_thickness", 0.5, left_open(0, 100), "m");
+  b.tailwater_depth = t.real("tailwater_depth", 0.25, closed(0, 100), "m");
+  b.deck_length = t.real("deck_length", 3.0, left_open(0, 1000), "m");
+  b.opening_height = t.real("opening_height", 0.5, left_open(0, 100), "m");
+  b.deck_thickness = t.real("deck_thickness", 0.3, left_open(0, 100), "m");
+  b.gate_to_deck = t.real("gate_to_deck", 4.0, left_open(0, 1000), "m");
+  b.downstream_length = t.real("downstream_length", 4.5, left_open(0, 1000), "m");
+  b.freeboard = t.real("freeboard", 0.5, left_open(0, 100), "m");
+  if (b.tailwater_depth >= b.reservoir_height)
+    t.fail("tailwater_depth",
+           fmt::format("bridge.tailwater_depth = {} m is out of range: must be < "
+                       "bridge.reservoir_height = {} m (a dam break needs a higher reservoir)",
+                       b.tailwater_depth, b.reservoir_height));
+  const Real x0 = b.x_start(), x1 = b.x_end();
+  const Real top = b.reservoir_height + b.freeboard;
+  if (b.opening_height + b.deck_thickness > top)
+    t.fail("deck_thickness",
+           fmt::format("the deck top at bridge.opening_height + bridge.deck_thickness = {} m is "
+                       "above the tank top (reservoir_height + freeboard = {} m)",
+                       b.opening_height + b.deck_thickness, top));
+  // The domain leaves room for the tank walls: 2h covered, up to 3 h_over_dx layers of dx.
+  const Real margin = 0.5 * (b.reservoir_height + b.bed_thickness);
+  const auto arr = [](Real x, Real y) { return toml::array{x, y}; };
+  root.insert_or_assign("domain", toml::table{{"min", arr(x0 - margin, -b.bed_thickness - margin)},
+                                              {"max", arr(x1 + margin, top + margin)}});
+  toml::array blocks;
+  blocks.push_back(toml::table{
+      {"phase", b.sediment_phase}, {"min", arr(x0, -b.bed_thickness)}, {"max", arr(x1, 0.0)}});
+  blocks.push_back(toml::table{{"phase", b.water_phase},
+                               {"min", arr(x0, 0.0)},
+                               {"max", arr(b.x_gate(), b.reservoir_height)}});
+  // Tailwater from the gate to the end, except the deck itself when it dips into it.
+  if (b.tailwater_depth > 0) {
+    if (b.opening_height >= b.tailwater_depth) {
+      blocks.push_back(toml::table{{"phase", b.water_phase},
+                                   {"min", arr(b.x_gate(), 0.0)},
+                                   {"max", arr(x1, b.tailwater_depth)}});
+    } else {
+      blocks.push_back(toml::table{{"phase", b.water_phase},
+                                   {"min", arr(b.x_gate(), 0.0)},
+                                   {"max", arr(x1, b.opening_height)}});
+      const Real above = std::min(b.tailwater_depth, b.opening_height + b.deck_thickness);
+      for (const auto& [lo, hi] : {std::pair{b.x_gate(), 0.0}, std::pair{b.deck_length, x1}})
+        blocks.push_back(toml::table{{"phase", b.water_phase},
+                                     {"min", arr(lo, b.opening_height)},
+                                     {"max", arr(hi, b.tailwater_depth)}});
+      if (above < b.tailwater_depth)
+        blocks.push_back(toml::table{{"phase", b.water_phase},
+                                     {"min", arr(0.0, above)},
+                                     {"max", arr(b.deck_length, b.tailwater_depth)}});
+    }
+  }
+  root.insert_or_assign("blocks", std::move(blocks));
+  toml::array walls;
+  walls.push_back(toml::table{{"shape", "tank"},
+                              {"min", arr(x0, -b.bed_thickness)},
+                              {"max", arr(x1, top)},
+                              {"open_top", true}});
+  walls.push_back(toml::table{{"shape", "rectangle"},
+                              {"min", arr(0.0, b.opening_height)},
+                              {"max", arr(b.deck_length, b.opening_height + b.deck_thickness)}});
+  root.insert_or_assign("walls", std::move(walls));
+}
+
 void read_output(const Context& ctx, toml::table& root, SceneConfig& cfg) {
   Table t(ctx, sub_table(ctx, root, "", "output"), "output", "[output]", "output");
   cfg.output.snapshots = t.boolean("snapshots", true);
@@ -999,6 +1087,7 @@ SceneConfig build(toml::table& root, const std::string& source,
   cfg.source = source;
   Table top(ctx, root, "", "the top level", "");
   cfg.title = top.string("title", std::string());
+  expand_bridge(ctx, root, cfg);
   read_domain(ctx, root, cfg);
   read_time(ctx, root, cfg);
   read_gravity(ctx, root, cfg);

@@ -114,6 +114,28 @@ struct DiagnosticsConfig {
   Real front_bin = 2.0;  ///< [dx] bin width of the contiguous-run front detection, [1, 10]
 };
 
+/// [bridge]: the bridge-scour template (seed section 4). In the paper's coordinates: x = 0 at the
+/// deck's upstream edge, y = 0 at the initial bed surface. The template generates the domain, the
+/// blocks (bed, reservoir, tailwater) and the walls (a flume tank and the deck rectangle).
+struct BridgeConfig {
+  bool enabled = false;                 ///< the scene came from a [bridge] table
+  std::string water_phase = "water";    ///< phase of the reservoir and the tailwater
+  std::string sediment_phase = "sand";  ///< phase of the bed
+  Real reservoir_height = 1.5;          ///< [m] Hw: reservoir surface above the initial bed
+  Real reservoir_length = 20.0;         ///< [m] Bw
+  Real bed_thickness = 0.5;             ///< [m] sediment layer over the whole flume
+  Real tailwater_depth = 0.25;          ///< [m] still water over the bed downstream of the gate
+  Real deck_length = 3.0;               ///< [m] L, along the flow
+  Real opening_height = 0.5;            ///< [m] hb: deck underside above the initial bed
+  Real deck_thickness = 0.3;            ///< [m]
+  Real gate_to_deck = 4.0;              ///< [m] from the reservoir's end to the deck
+  Real downstream_length = 4.5;         ///< [m] from the deck's downstream edge to the end wall
+  Real freeboard = 0.5;                 ///< [m] tank wall height above the reservoir surface
+  Real x_gate() const noexcept { return -gate_to_deck; }
+  Real x_start() const noexcept { return x_gate() - reservoir_length; }
+  Real x_end() const noexcept { return deck_length + downstream_length; }
+};
+
 /// A whole scene, validated. `resolved_json` is the full resolved config (defaults and
 /// overrides applied) as a JSON object, for run.json.
 struct SceneConfig {
@@ -130,6 +152,7 @@ struct SceneConfig {
   std::vector<GateConfig> gates;
   OutputConfig output;
   DiagnosticsConfig diagnostics;
+  BridgeConfig bridge;
   std::string resolved_json;
 
   Real h() const noexcept { return discretisation.h_over_dx * discretisation.dx; }

@@ -1,0 +1,104 @@
+// The [bridge] scene template (configs/bridge_scour.toml): the geometry it generates in the
+// paper's coordinates, and the errors that protect it.
+#include <catch2/catch.hpp>
+#include <sph/scene/config.hpp>
+#include <string>
+
+using namespace sph;
+
+namespace {
+
+const std::string kBridge = std::string(SPH_SOURCE_DIR) + "/configs/bridge_scour.toml";
+
+std::string error_of(const std::vector<std::string>& set, const std::string& text = "") {
+  try {
+    if (text.empty())
+      load_scene_config(kBridge, set);
+    else
+      parse_scene_config(text, "inline", set);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+Real area(const BlockConfig& b) { return (b.max - b.min).prod(); }
+
+}  // namespace
+
+TEST_CASE("bridge template: bed, reservoir, tailwater and deck in the paper's coordinates",
+          "[config][bridge]") {
+  const auto cfg = load_scene_config(kBridge);
+  const BridgeConfig& b = cfg.bridge;
+  REQUIRE(b.enabled);
+  CHECK(b.opening_height == 0.5);
+  CHECK(b.x_start() == -24.0);
+  CHECK(b.x_end() == 7.5);
+  REQUIRE(cfg.blocks.size() == 3);
+  CHECK(cfg.blocks[0].phase == "sand");
+  CHECK(cfg.blocks[0].min == Vec2(-24.0, -0.5));
+  CHECK(cfg.blocks[0].max == Vec2(7.5, 0.0));
+  CHECK(cfg.blocks[1].max == Vec2(-4.0, 1.5));  // reservoir: Bw = 20 m, Hw = 1.5 m
+  CHECK(cfg.blocks[2].min == Vec2(-4.0, 0.0));
+  CHECK(cfg.blocks[2].max == Vec2(7.5, 0.25));
+  // The paper's particle counts imply ~48.6 m^2 of fluid: ours is 30 + 15.75 + 2.875 m^2.
+  Real total = 0;
+  for (const auto& blk : cfg.blocks) total += area(blk);
+  CHECK(total == Approx(48.625));
+  REQUIRE(cfg.walls.size() == 2);
+  CHECK(cfg.walls[1].shape == "rectangle");
+  CHECK(cfg.walls[1].min == Vec2(0.0, 0.5));
+  CHECK(cfg.walls[1].max == Vec2(3.0, 0.8));
+}
+
+TEST_CASE("bridge template: a deck dipping into the tailwater splits the water around it",
+          "[config][bridge]") {
+  const auto cfg =
+      load_scene_config(kBridge, {"bridge.opening_height=0.1", "bridge.deck_thickness=0.1"});
+  // bed, reservoir, water under the deck, upstream and downstream of the deck, above the deck
+  REQUIRE(cfg.blocks.size() == 6);
+  Real water = 0;
+  for (const auto& blk : cfg.blocks)
+    if (blk.phase == "water") water += area(blk);
+  CHECK(water == Approx(30 + 11.5 * 0.25 - 3.0 * 0.1));  // the deck's volume is not water
+}
+
+TEST_CASE("bridge template: errors name the key and the allowed range", "[config][bridge]") {
+  SECTION("opening height") {
+    const auto e = error_of({"bridge.opening_height=-0.1"});
+    CHECK(e.find("bridge.opening_height") != std::string::npos);
+    CHECK(e.find("> 0 m") != std::string::npos);
+  }
+  SECTION("tailwater above the reservoir") {
+    const auto e = error_of({"bridge.tailwater_depth=2.0"});
+    CHECK(e.find("bridge.tailwater_depth") != std::string::npos);
+    CHECK(e.find("reservoir_height") != std::string::npos);
+  }
+  SECTION("deck above the tank") {
+    const auto e = error_of({"bridge.deck_thickness=5.0"});
+    CHECK(e.find("bridge.deck_thickness") != std::string::npos);
+  }
+  SECTION("unknown key with a hint") {
+    const auto e = error_of({"bridge.opening_heigth=0.3"});
+    CHECK(e.find("opening_height") != std::string::npos);
+  }
+  SECTION("explicit geometry alongside the template") {
+    const auto e = error_of({}, R"(
+[bridge]
+[domain]
+min = [0.0, 0.0]
+max = [1.0, 1.0]
+[time]
+end = 1.0
+[discretisation]
+dx = 0.05
+[phases.water]
+c0 = 10.0
+[phases.sand]
+c0 = 10.0
+rheology = "hbp"
+viscosity_cap = 10.0
+)");
+    CHECK(e.find("[domain] cannot be given together with [bridge]") != std::string::npos);
+  }
+}
