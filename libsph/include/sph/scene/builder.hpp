@@ -19,6 +19,11 @@ inline std::int32_t gate_group(const SceneConfig& cfg, std::size_t k) {
   return static_cast<std::int32_t>(cfg.blocks.size() + cfg.walls.size() + k);
 }
 
+/// Group id of wall k (a [[walls]] entry) in a scene.
+inline std::int32_t wall_group(const SceneConfig& cfg, std::size_t k) {
+  return static_cast<std::int32_t>(cfg.blocks.size() + k);
+}
+
 /// Number of wall layers of a tank: its `layers`, or enough to cover the kernel support.
 int tank_layers(const SceneConfig& cfg, const WallConfig& w);
 
