@@ -2,6 +2,7 @@
 // bed at hydrostatic rest, and that a water-only scene allocates no sediment fields.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <sph/diag/wall_force.hpp>
 #include <sph/kernels/kernels.hpp>
 #include <sph/rheology/vand_suspension.hpp>
 #include <sph/scene/simulation.hpp>
@@ -86,4 +87,23 @@ TEST_CASE("a water-only scene allocates no sediment fields", "[sediment]") {
   CHECK(p.eta.empty());
   CHECK(p.p_eff.empty());
   CHECK_FALSE(sim.model().saturated_sediment());
+}
+
+TEST_CASE("water on a bed at rest: traction is the water pressure, no shear", "[sediment][diag]") {
+  const auto cfg = parse_scene_config(bed_scene, "bed");
+  Simulation<2, CubicSpline<2>> sim(cfg, CubicSpline<2>(cfg.h()));
+  sim.compute_rates();
+  std::vector<Vec2> t(10);  // 2 cm columns over the 0.2 m bed
+  interphase_traction(sim.grid(), sim.particles(), sim.kernel(), sim.model(), 0, 1, 0.0, 0.02, t);
+  const Real p_surface = 1000 * 9.81 * 0.2;  // [Pa]
+  // The end columns touch the side walls (the water there also pushes the wall): only interior
+  // columns are asserted. The water pushes the bed down with its pressure at the surface; the
+  // pair sum over a flat lattice interface is within 3% of it per column (the plate's lift in
+  // test_wall_force.cpp is within 0.6%; a two-phase interface adds the density jump).
+  for (std::size_t k = 1; k + 1 < t.size(); ++k) {
+    INFO("column " << k);
+    CHECK(std::abs(t[k][0]) < 1e-3 * p_surface);  // no shear at rest
+    CHECK(-t[k][1] == Approx(p_surface).epsilon(0.03));
+  }
+}
 }
