@@ -106,4 +106,3 @@ TEST_CASE("water on a bed at rest: traction is the water pressure, no shear", "[
     CHECK(-t[k][1] == Approx(p_surface).epsilon(0.03));
   }
 }
-}
