@@ -2,3 +2,8 @@ foreach(app sph_run)
   add_executable(${app} ${app}.cpp)
   target_link_libraries(${app} PRIVATE sph::sph CLI11::CLI11 fmt::fmt)
 endforeach()
+
+# bridge_scour: the seed's section 4-5 application (docs/bridge.md).
+add_executable(bridge_scour bridge_scour.cpp)
+target_link_libraries(bridge_scour PRIVATE sph::sph CLI11::CLI11 fmt::fmt OpenMP::OpenMP_CXX)
+target_compile_definitions(bridge_scour PRIVATE SPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -6,3 +6,7 @@ add_test(NAME "cli: sph_run writes a complete run folder"
 set_tests_properties("cli: bad input gives one-line errors and writes nothing"
   "cli: sph_run writes a complete run folder" PROPERTIES LABELS cli
   ENVIRONMENT OMP_NUM_THREADS=1)
+add_test(NAME "cli: bridge_scour writes every output, exact mass, no particle lost"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_bridge_scour.sh $<TARGET_FILE:bridge_scour> ${CMAKE_CURRENT_BINARY_DIR}/bridge_scour)
+set_tests_properties("cli: bridge_scour writes every output, exact mass, no particle lost"
+  PROPERTIES LABELS cli ENVIRONMENT OMP_NUM_THREADS=1)

@@ -10,7 +10,7 @@ namespace sph {
 /// grad_factor of kernel W with its smoothing length scaled by s (evolving h: s = h_ij / h):
 /// F(r; s h) = F(r / s; h) / s^(D + 2), exact for every kernel of the form h^-D f(r / h).
 template <int D, template <int> class K>
-SPH_INLINE Real scaled_grad_factor(const K<D>& W, Real r, Real s) noexcept {
+inline SPH_INLINE Real scaled_grad_factor(const K<D>& W, Real r, Real s) noexcept {
   const Real inv = 1 / s, inv2 = inv * inv;
   Real f = W.grad_factor(r * inv) * inv2;
   for (int d = 0; d < D; ++d) f *= inv;

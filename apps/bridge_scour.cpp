@@ -1,0 +1,405 @@
+// bridge_scour: scour under a submerged bridge deck after a dam break (the seed paper's
+// sections 4-5), one case with every diagnostic the paper reports and more.
+//   bridge_scour [--config FILE] [--output DIR] [--set key=value ...] [--threads N]
+//                [--end-time T] [--sample-interval S] [--overwrite] [-q]
+// Writes into DIR: the run folder (snapshots, XDMF, timeseries.csv, run.json), scour_history.csv,
+// profiles.csv, bed_shear.csv, deck_field_tT.csv, summary.json and PNG plots
+// (scripts/plot_bridge.py). docs/bridge.md describes every output.
+// Exit codes: 0 success, 1 usage error, 2 scene-file error, 3 output-folder error, 4 run failure.
+#include <fmt/core.h>
+#include <omp.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <exception>
+#include <filesystem>
+#include <sph/diag/bed_profile.hpp>
+#include <sph/diag/wall_force.hpp>
+#include <sph/io/text_output.hpp>
+#include <sph/kernels/kernels.hpp>
+#include <sph/scene/run.hpp>
+#include <sph/scene/run_folder.hpp>
+#include <sph/scene/simulation.hpp>
+
+#ifndef SPH_SOURCE_DIR
+#define SPH_SOURCE_DIR "."
+#endif
+
+namespace {
+
+using sph::Index;
+using sph::Real;
+using sph::Vec2;
+
+/// The paper's reporting times [s] (figures 13-19).
+constexpr Real kReportTimes[] = {1.8, 5.0, 10.0, 15.0, 20.0};
+
+struct Options {
+  std::string config = std::string(SPH_SOURCE_DIR) + "/configs/bridge_scour.toml";
+  std::string output = "out/bridge_scour";
+  std::vector<std::string> sets;
+  int threads = 0;
+  double end_time = -1;
+  double sample = 0.05;  ///< [s] between diagnostic samples
+  bool overwrite = false, quiet = false;
+  std::string command_line;
+};
+
+/// The window [m] where the maximum scour is sought: the deck and one deck length either side
+/// (the paper's figures show -1 m ... L + 2 m).
+struct Window {
+  Real from, to;
+};
+Window scour_window(const sph::BridgeConfig& b) { return {-b.deck_length, 2 * b.deck_length}; }
+
+/// The water's surge front downstream of the reservoir: the right edge of the run of columns,
+/// starting at the gate, where the water surface stands higher than the tailwater by more than
+/// max(2 dx, 5% of the dam-break head) [m]. Columns of width 2 dx.
+Real wave_front(const sph::Particles<2>& p, const sph::BridgeConfig& b, Real dx, int water,
+                std::vector<Real>& top) {
+  const Real bin = 2 * dx, x0 = b.x_gate();
+  const auto n = static_cast<std::size_t>(std::ceil((b.x_end() - x0) / bin));
+  top.assign(n, -std::numeric_limits<Real>::infinity());
+  for (Index i = 0; i < p.size(); ++i) {
+    if (!p.is_fluid(i) || p.phase[i] != water) continue;
+    const Real s = (p.x[i][0] - x0) / bin;
+    if (!(s >= 0 && s < static_cast<Real>(n))) continue;
+    Real& t = top[static_cast<std::size_t>(s)];
+    t = std::max(t, p.x[i][1] + dx / 2);
+  }
+  const Real rise =
+      b.tailwater_depth + std::max(2 * dx, Real(0.05) * (b.reservoir_height - b.tailwater_depth));
+  std::size_t k = 0;
+  while (k < n && top[k] > rise) ++k;
+  return std::min(x0 + static_cast<Real>(k) * bin, b.x_end());
+}
+
+/// Mass of one phase [kg/m], summed over the sorted particle masses: independent of the particle
+/// order, so bit-identical while no particle is lost or changed.
+Real phase_mass(const sph::Particles<2>& p, int phase, std::vector<Real>& scratch) {
+  scratch.clear();
+  for (Index i = 0; i < p.size(); ++i)
+    if (p.is_fluid(i) && p.phase[i] == phase) scratch.push_back(p.m[i]);
+  std::sort(scratch.begin(), scratch.end());
+  Real m = 0;
+  for (Real x : scratch) m += x;
+  return m;
+}
+
+/// Mean initial bed surface [m] over the scour window's columns.
+Real initial_bed_level(const sph::BedProfile& bed, const Window& win) {
+  Real sum = 0;
+  int n = 0;
+  for (std::size_t k = 0; k < bed.size(); ++k)
+    if (bed.x[k] >= win.from && bed.x[k] <= win.to && bed.has_bed(k)) {
+      sum += bed.y_bed[k];
+      ++n;
+    }
+  return n ? sum / n : 0;
+}
+
+struct Sample {
+  Real t, max_scour, x_max_scour, drag, lift, front, mass_water, mass_sand;
+  Index no_bed;
+};
+
+template <class K>
+int run(const sph::SceneConfig& cfg, const Options& opt, const K& kernel) {
+  using clock = std::chrono::steady_clock;
+  const auto t_wall0 = clock::now();
+  const sph::BridgeConfig& b = cfg.bridge;
+  const int water = cfg.phase_index(b.water_phase), sand = cfg.phase_index(b.sediment_phase);
+  const Real dx = cfg.discretisation.dx;
+  sph::Simulation<2, K> sim(cfg, kernel);
+  const auto& p = sim.particles();
+  const std::int32_t deck = sph::wall_group(cfg, 1);
+  const Index n0 = p.size();
+  std::vector<Real> scratch;
+  const Real m_water0 = phase_mass(p, water, scratch), m_sand0 = phase_mass(p, sand, scratch);
+
+  sph::RunFolder folder(cfg, opt.output, opt.command_line, p.size());
+  sph::ProgressLine progress(cfg.time.start, cfg.time.end, cfg.time.progress_interval, !opt.quiet,
+                             "bridge_scour: ");
+  const Window win = scour_window(b);
+  sph::BedProfileOptions bopt;
+  bopt.y_floor = -b.bed_thickness;
+  sph::BedProfile bed;
+  sph::BedProfileWorkspace ws;
+  std::vector<Real> front_top;
+  // The scour reference: the initial bed surface as measured (the template's bed top is y = 0,
+  // but the lattice fills only whole rows of dx: the measured top is then lower by the remainder).
+  Real y0 = 0;
+  // Bed shear: the traction of the water on the sediment per 2 dx column, averaged over the
+  // samples of each window between reporting times.
+  const Real shear_bin = 2 * dx;
+  const auto shear_n = static_cast<std::size_t>(std::ceil((b.x_end() - b.x_start()) / shear_bin));
+  std::vector<Vec2> traction(shear_n);
+  // Reporting times: the paper's within the run, and the end of the run if it is not one.
+  std::vector<Real> report;
+  for (Real t : kReportTimes)
+    if (t <= cfg.time.end + 1e-9) report.push_back(t);
+  if (report.empty() || report.back() < cfg.time.end - 1e-9) report.push_back(cfg.time.end);
+  const std::size_t paper_reports = std::min(report.size(), std::size(kReportTimes));
+  std::vector<std::vector<Real>> shear_avg(report.size(), std::vector<Real>(shear_n, 0));
+  std::vector<int> shear_samples(report.size(), 0);
+  std::vector<std::vector<Real>> profiles;  // y_bed at t = 0 and at each reporting time
+  std::vector<Sample> history;
+
+  sph::io::CsvWriter hist(
+      opt.output + "/scour_history.csv",
+      {"time_s", "max_scour_m", "x_max_scour_m", "columns_without_bed", "deck_drag_N_per_m",
+       "deck_lift_N_per_m", "front_x_m", "mass_water_kg_per_m", "mass_sand_kg_per_m"});
+
+  const auto write_deck_field = [&](Real t) {
+    sph::io::CsvWriter f(opt.output + fmt::format("/deck_field_t{}.csv", t),
+                         {"x_m", "y_m", "u_m_per_s", "v_m_per_s", "p_Pa", "phase", "kind"});
+    const Real x_lo = -b.deck_length, x_hi = 2 * b.deck_length;
+    const Real y_lo = -b.bed_thickness, y_hi = b.opening_height + b.deck_thickness + 1.0;
+    for (Index i = 0; i < p.size(); ++i) {
+      const Vec2& x = p.x[i];
+      if (x[0] < x_lo || x[0] > x_hi || x[1] < y_lo || x[1] > y_hi) continue;
+      f.row({x[0], x[1], p.v[i][0], p.v[i][1], p.p[i], static_cast<double>(p.phase[i]),
+             p.is_fluid(i) ? 0.0 : 1.0});
+    }
+  };
+
+  const auto sample = [&]() {
+    sim.compute_rates();  // the state's pressure, wall state and viscosity at exactly this time
+    sph::bed_profile(p, sand, b.x_start(), b.x_end(), dx, bed, ws, bopt);
+    if (history.empty()) y0 = initial_bed_level(bed, win);
+    const sph::MaxScour ms = sph::max_scour(bed, y0, win.from, win.to);
+    const Vec2 f = sph::wall_force(sim.grid(), p, sim.kernel(), sim.model(), deck);
+    const Sample s{sim.time(),
+                   ms.depth,
+                   ms.x,
+                   f[0],
+                   f[1],
+                   wave_front(p, b, dx, water, front_top),
+                   phase_mass(p, water, scratch),
+                   phase_mass(p, sand, scratch),
+                   ms.no_bed};
+    history.push_back(s);
+    hist.row({s.t, s.max_scour, s.x_max_scour, static_cast<double>(s.no_bed), s.drag, s.lift,
+              s.front, s.mass_water, s.mass_sand});
+    // Time-averaged bed shear over the window that ends at the next reporting time.
+    sph::interphase_traction(sim.grid(), p, sim.kernel(), sim.model(), water, sand, b.x_start(),
+                             shear_bin, traction);
+    for (std::size_t r = 0; r < report.size(); ++r) {
+      const Real lo = r == 0 ? cfg.time.start : report[r - 1];
+      if (s.t > lo + 1e-9 && s.t <= report[r] + 1e-9) {
+        for (std::size_t k = 0; k < shear_n; ++k) shear_avg[r][k] += traction[k][0];
+        ++shear_samples[r];
+      }
+    }
+    if (history.size() == 1) profiles.push_back(bed.y_bed);  // the initial bed
+    for (Real t : report)
+      if (std::abs(s.t - t) < 1e-9) {
+        profiles.push_back(bed.y_bed);
+        write_deck_field(t);
+      }
+  };
+
+  const Real t_end = cfg.time.end, eps = 1e-9;
+  folder.record(sph::step_state(sim), p);
+  sample();
+  long k = 0;
+  while (sim.time() < t_end - eps) {
+    Real t_next = std::min(t_end, cfg.time.start + static_cast<Real>(++k) * opt.sample);
+    for (Real t : report)
+      if (t > sim.time() + eps && t < t_next - eps) t_next = t;  // stop exactly at reports
+    while (sim.time() < t_next - eps) {
+      sim.step(t_next);
+      if (!(sim.last_dt() > 0))
+        throw std::runtime_error(
+            fmt::format("time step collapsed to {} s at t = {} s", sim.last_dt(), sim.time()));
+      folder.record(sph::step_state(sim), p);
+      progress.update(sph::step_state(sim));
+    }
+    sample();
+  }
+  const double wall = std::chrono::duration<double>(clock::now() - t_wall0).count();
+  folder.finish(sph::step_state(sim), p, [&](sph::io::JsonObject& j) {
+    j.set("wall_time_s", wall).set("steps", sim.steps());
+  });
+
+  // profiles.csv: bed surface and scour depth at each reporting time.
+  {
+    std::vector<std::string> cols{"x_m", "y_bed_t0s_m"};
+    for (std::size_t r = 0; r + 1 < profiles.size(); ++r)
+      cols.push_back(fmt::format("y_bed_t{}s_m", report[r]));
+    sph::io::CsvWriter f(opt.output + "/profiles.csv", cols);
+    for (std::size_t c = 0; c < bed.size(); ++c) {
+      std::vector<double> row{bed.x[c]};
+      for (const auto& pr : profiles) row.push_back(pr[c]);
+      f.row(row);
+    }
+  }
+  // bed_shear.csv: the traction's x component averaged over each window [Pa].
+  {
+    std::vector<std::string> cols{"x_m"};
+    for (std::size_t r = 0; r < report.size(); ++r)
+      cols.push_back(fmt::format("tau_bed_mean_to_t{}s_Pa", report[r]));
+    sph::io::CsvWriter f(opt.output + "/bed_shear.csv", cols);
+    for (std::size_t c = 0; c < shear_n; ++c) {
+      std::vector<double> row{b.x_start() + (static_cast<Real>(c) + 0.5) * shear_bin};
+      for (std::size_t r = 0; r < report.size(); ++r)
+        row.push_back(shear_samples[r] ? shear_avg[r][c] / shear_samples[r] : std::nan(""));
+      f.row(row);
+    }
+  }
+
+  // summary.json and the table.
+  const auto at = [&](Real t) -> const Sample* {
+    for (const auto& s : history)
+      if (std::abs(s.t - t) < 1e-9) return &s;
+    return nullptr;
+  };
+  Real drag_max = 0, lift_max = -1e300, lift_min = 1e300, t_drag = 0;
+  for (const auto& s : history) {
+    if (std::abs(s.drag) > std::abs(drag_max)) {
+      drag_max = s.drag;
+      t_drag = s.t;
+    }
+    lift_max = std::max(lift_max, s.lift);
+    lift_min = std::min(lift_min, s.lift);
+  }
+  const Real m_water = phase_mass(p, water, scratch), m_sand = phase_mass(p, sand, scratch);
+  const bool mass_exact = m_water == m_water0 && m_sand == m_sand0;
+  const Index lost = n0 - p.size();
+  sph::io::JsonObject j;
+  j.set("program", "bridge_scour")
+      .set("version", sph::io::version())
+      .set("git_hash", sph::io::git_hash())
+      .set("command_line", opt.command_line)
+      .set("scene", cfg.source)
+      .set("dx_m", dx)
+      .set("particles", static_cast<long>(n0))
+      .set("particles_lost", static_cast<long>(lost))
+      .set("end_time_s", sim.time())
+      .set("steps", sim.steps())
+      .set("wall_time_s", wall)
+      .set("threads", omp_get_max_threads())
+      .set("wall_time_per_simulated_second_s", wall / std::max(sim.time(), Real(1e-12)))
+      .set("opening_height_m", b.opening_height)
+      .set("sediment_density_kg_per_m3", cfg.phases[sand].rho0)
+      .set("scour_window_m", fmt::format("[{}, {}]", win.from, win.to))
+      .set("initial_bed_level_m", y0)
+      .set("mass_conserved_exactly", mass_exact)
+      .set("mass_water_kg_per_m", m_water)
+      .set("mass_sand_kg_per_m", m_sand)
+      .set("deck_drag_peak_N_per_m", drag_max)
+      .set("deck_drag_peak_time_s", t_drag)
+      .set("deck_lift_max_N_per_m", lift_max)
+      .set("deck_lift_min_N_per_m", lift_min);
+  std::string reports = "{";
+  for (std::size_t r = 0; r < paper_reports && report[r] == kReportTimes[r]; ++r) {
+    const Sample* s = at(report[r]);
+    reports += fmt::format(
+        "{}\"{}\": {}", r ? ", " : "", report[r],
+        s && std::isfinite(s->max_scour) ? fmt::format("{}", s->max_scour) : std::string("null"));
+  }
+  reports += "}";
+  j.set_raw("max_scour_depth_m_at_time_s", reports);
+  const Sample& last = history.back();
+  j.set("max_scour_depth_final_m", last.max_scour).set("x_max_scour_final_m", last.x_max_scour);
+  j.write(opt.output + "/summary.json");
+
+  fmt::print("bridge_scour: {} particles (dx = {} m), {} steps to t = {:.3g} s in {}\n", n0, dx,
+             sim.steps(), sim.time(), sph::format_duration(wall));
+  fmt::print("  {:>8}  {:>16}  {:>14}\n", "t [s]", "max scour [cm]", "paper [cm]");
+  const Real paper[] = {0.9, 3.0, 3.8, 3.8, 3.9};
+  for (std::size_t r = 0; r < paper_reports; ++r) {
+    if (report[r] != kReportTimes[r]) break;
+    const Sample* s = at(report[r]);
+    fmt::print("  {:>8.1f}  {:>16.2f}  {:>14.1f}\n", report[r], s ? 100 * s->max_scour : NAN,
+               paper[r]);
+  }
+  fmt::print("  {:>8.2f}  {:>16.2f}  {:>14}  (end of run, at x = {:.2f} m)\n", last.t,
+             100 * last.max_scour, "", last.x_max_scour);
+  fmt::print("  deck drag peak {:.3g} N/m at t = {:.2f} s; lift {:.3g} ... {:.3g} N/m\n", drag_max,
+             t_drag, lift_min, lift_max);
+  fmt::print("  mass conserved exactly: {}; particles lost: {}\n", mass_exact ? "yes" : "NO", lost);
+  fmt::print("  outputs in {}\n", opt.output);
+  if (cfg.time.end < kReportTimes[std::size(kReportTimes) - 1])
+    fmt::print(
+        "  (the paper reports up to 20 s: --set time.end=20; docs/bridge.md gives the "
+        "cost)\n");
+  return mass_exact && lost == 0 ? 0 : 4;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"libsph: scour under a submerged bridge deck after a dam break (seed section 4)"};
+  Options opt;
+  app.add_option("--config,-c", opt.config, "scene file with a [bridge] table")
+      ->capture_default_str();
+  app.add_option("--output,-o", opt.output, "output folder")->capture_default_str();
+  app.add_option("--set", opt.sets, "override a scene key, e.g. --set bridge.opening_height=0.3");
+  app.add_option("--threads", opt.threads, "OpenMP threads (default: all cores)")
+      ->check(CLI::Range(1, 1024));
+  app.add_option("--end-time", opt.end_time, "override time.end [s]");
+  app.add_option("--sample-interval", opt.sample, "time between diagnostic samples [s]")
+      ->check(CLI::Range(1e-4, 100.0))
+      ->capture_default_str();
+  app.add_flag("--overwrite", opt.overwrite, "write into a non-empty output folder");
+  app.add_flag("--quiet,-q", opt.quiet, "no progress lines");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 1;
+  }
+  for (int k = 0; k < argc; ++k) opt.command_line += (k ? " " : "") + std::string(argv[k]);
+  if (opt.end_time >= 0) opt.sets.push_back(fmt::format("time.end={:.17g}", opt.end_time));
+  sph::SceneConfig cfg;
+  try {
+    cfg = sph::load_scene_config(opt.config, opt.sets);
+    if (!cfg.bridge.enabled)
+      throw sph::ConfigError(cfg.source, "bridge",
+                             "bridge_scour needs a scene with a [bridge] table (see "
+                             "configs/bridge_scour.toml)");
+    for (const std::string& ph : {cfg.bridge.water_phase, cfg.bridge.sediment_phase})
+      if (cfg.phase_index(ph) < 0)
+        throw sph::ConfigError(
+            cfg.source, "bridge",
+            "the [bridge] table names phase \"" + ph + "\", which is not defined in [phases]");
+  } catch (const sph::ConfigError& e) {
+    fmt::print(stderr, "bridge_scour: error: {}\n", e.what());
+    return 2;
+  }
+  try {
+    sph::prepare_output_dir(opt.output, opt.overwrite);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "bridge_scour: error: {}\n", e.what());
+    return 3;
+  }
+  if (opt.threads > 0) omp_set_num_threads(opt.threads);
+  int rc = 0;
+  try {
+    fmt::print("bridge_scour: {} -> {} (hb = {} m, rho_s = {} kg/m^3, dx = {} m, to t = {} s)\n",
+               opt.config, opt.output, cfg.bridge.opening_height,
+               cfg.phases[cfg.phase_index(cfg.bridge.sediment_phase)].rho0, cfg.discretisation.dx,
+               cfg.time.end);
+    rc = sph::with_kernel<2>(cfg.discretisation.kernel, cfg.h(),
+                             [&](const auto& W) { return run(cfg, opt, W); });
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "bridge_scour: error: {}\n", e.what());
+    return 4;
+  }
+  if (rc == 0) {
+    const std::string cmd = fmt::format("/usr/bin/python3 {}/scripts/plot_bridge.py {} > /dev/null",
+                                        SPH_SOURCE_DIR, opt.output);
+    if (std::system(cmd.c_str()) != 0)
+      fmt::print(stderr, "bridge_scour: warning: plotting failed ({}); the data are written\n",
+                 cmd);
+    else
+      fmt::print(
+          "  plots: {}/scour_profiles.png, scour_history.png, bed_shear.png, "
+          "deck_field_t*.png, deck_force.png\n",
+          opt.output);
+  }
+  return rc;
+}
