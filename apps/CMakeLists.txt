@@ -9,3 +9,8 @@ add_executable(validate validate.cpp validate/common.cpp validate/mobile_bed.cpp
 target_link_libraries(validate PRIVATE sph::sph CLI11::CLI11 fmt::fmt)
 target_compile_definitions(validate PRIVATE SPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_compile_options(validate PRIVATE -Wall -Wextra)
+
+# bridge_scour: the seed's section 4-5 application (docs/bridge.md).
+add_executable(bridge_scour bridge_scour.cpp)
+target_link_libraries(bridge_scour PRIVATE sph::sph CLI11::CLI11 fmt::fmt OpenMP::OpenMP_CXX)
+target_compile_definitions(bridge_scour PRIVATE SPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

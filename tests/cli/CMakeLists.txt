@@ -18,3 +18,8 @@ foreach(mode errors granular_collapse zech_dambreak flume_case2)
       ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/validate_${mode} ${mode})
   set_tests_properties("${name}" PROPERTIES LABELS cli ENVIRONMENT OMP_NUM_THREADS=1 TIMEOUT 120)
 endforeach()
+
+add_test(NAME "cli: bridge_scour writes every output, exact mass, no particle lost"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_bridge_scour.sh $<TARGET_FILE:bridge_scour> ${CMAKE_CURRENT_BINARY_DIR}/bridge_scour)
+set_tests_properties("cli: bridge_scour writes every output, exact mass, no particle lost"
+  PROPERTIES LABELS cli ENVIRONMENT OMP_NUM_THREADS=1)
