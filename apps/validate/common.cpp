@@ -56,7 +56,7 @@ RunResult run_with(const Scene& scene, const Options& opt, const std::string& di
   const auto& p = sim.particles();
   sph::RunFolder folder(cfg, dir, opt.command_line, p.size());
   sph::ProgressLine progress(cfg.time.start, cfg.time.end, cfg.time.progress_interval, !opt.quiet,
-                             scene.label.empty() ? "" : scene.label + ": ");
+                             scene.label.empty() ? "" : scene.label + ": ", true);
   const Real t_end = cfg.time.end;
   const Real eps = 1e-12 * std::max(Real(1), std::abs(t_end));
   folder.record(sph::step_state(sim), p);

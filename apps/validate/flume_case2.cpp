@@ -4,6 +4,8 @@
 // mass per metre width in the trap at 7.2 s, M = dx^2 rho_s N_p (the paper's formula), also
 // against time, and the surface and bed profiles at 0.25 ... 1 s; with --convergence for
 // dp = 3, 2 and 1.5 mm.
+#include <sph/scene/run.hpp>
+
 #include "mobile_bed.hpp"
 
 namespace validate {
@@ -58,8 +60,11 @@ void run(const Options& opt, const std::vector<Scene>& runs) {
     trap.dx = s.cfg.discretisation.dx;
     trap.rho_s = s.cfg.phases[sand].rho0;
     const std::string dir = opt.output + "/" + s.folder;
+    sph::prepare_output_dir(dir, true);  // a sub-folder of DIR, which was checked already
+    sph::io::CsvWriter trap_csv(
+        dir + "/trap.csv", {"time_s", "sand_particles", "trap_mass_kg_per_m", "water_particles"});
     const MobileBedRun r =
-        run_mobile_bed(s, opt, spec, dir, [&](Real t, const sph::Particles<2>& p) {
+        run_mobile_bed(s, opt, spec, dir, dir, [&](Real t, const sph::Particles<2>& p) {
           long ns = 0, nw = 0;
           for (Index i = 0; i < p.size(); ++i)
             if (p.is_fluid(i) && p.x[i][0] > kXTrap && p.x[i][1] < spec.floor_y) {
@@ -69,15 +74,10 @@ void run(const Options& opt, const std::vector<Scene>& runs) {
           trap.t.push_back(t);
           trap.sand.push_back(ns);
           trap.water.push_back(nw);
+          trap_csv.row(
+              {t, static_cast<Real>(ns), trap.mass(trap.t.size() - 1), static_cast<Real>(nw)});
         });
-    write_mobile_bed_csvs(dir, spec, r);
-    {
-      sph::io::CsvWriter csv(dir + "/trap.csv",
-                             {"time_s", "sand_particles", "trap_mass_kg_per_m", "water_particles"});
-      for (std::size_t k = 0; k < trap.t.size(); ++k)
-        csv.row({trap.t[k], static_cast<Real>(trap.sand[k]), trap.mass(k),
-                 static_cast<Real>(trap.water[k])});
-    }
+    write_profiles_csv(dir, r);
     Real arrival = std::numeric_limits<Real>::quiet_NaN();
     for (std::size_t k = 0; k < r.t.size(); ++k)
       if (r.front[k] >= kXTrap) {

@@ -2,6 +2,7 @@
 #include "mobile_bed.hpp"
 
 #include <algorithm>
+#include <sph/scene/run.hpp>
 
 namespace validate {
 
@@ -85,7 +86,8 @@ std::vector<Real> profile_times(const MobileBedSpec& spec, Real t_end) {
 }
 
 MobileBedRun run_mobile_bed(const Scene& scene, const Options& opt, const MobileBedSpec& spec,
-                            const std::string& run_dir, const Sampler& extra) {
+                            const std::string& run_dir, const std::string& csv_dir,
+                            const Sampler& extra) {
   const auto& cfg = scene.cfg;
   const int water = require_phase(cfg, "water"), sand = require_phase(cfg, "sand");
   const Real dx = cfg.discretisation.dx;
@@ -95,6 +97,8 @@ MobileBedRun run_mobile_bed(const Scene& scene, const Options& opt, const Mobile
   const auto times = profile_times(spec, cfg.time.end);
   std::size_t next_profile = 0;
   bool first = true;
+  sph::prepare_output_dir(csv_dir, true);  // DIR or a sub-folder of it, checked already
+  sph::io::CsvWriter front(csv_dir + "/front.csv", {"time_s", "front_x_m", "ritter_x_m"});
   r.run = run_sampled(scene, opt, run_dir, spec.interval, [&](Real t, const sph::Particles<2>& p) {
     if (first) {
       first = false;
@@ -104,6 +108,7 @@ MobileBedRun run_mobile_bed(const Scene& scene, const Options& opt, const Mobile
     r.t.push_back(t);
     r.front.push_back(
         water_front(p, spec.x_gate, r.bin, water, sand, spec.floor_y + spec.hb + dx / 2));
+    front.row({t, r.front.back(), ritter_front(spec, t)});  // as it goes: a killed run keeps it
     if (next_profile < times.size() && t >= times[next_profile] - 1e-9) {
       r.profile_t.push_back(times[next_profile++]);
       r.surface.push_back(
@@ -115,8 +120,7 @@ MobileBedRun run_mobile_bed(const Scene& scene, const Options& opt, const Mobile
   return r;
 }
 
-void write_mobile_bed_csvs(const std::string& dir, const MobileBedSpec& spec,
-                           const MobileBedRun& r) {
+void write_profiles_csv(const std::string& dir, const MobileBedRun& r) {
   std::vector<std::string> cols = {"x_m"};
   for (Real t : r.profile_t) {
     cols.push_back("surface_" + time_tag(t) + "_m");
@@ -131,9 +135,6 @@ void write_mobile_bed_csvs(const std::string& dir, const MobileBedSpec& spec,
     }
     prof.row(row);
   }
-  sph::io::CsvWriter front(dir + "/front.csv", {"time_s", "front_x_m", "ritter_x_m"});
-  for (std::size_t k = 0; k < r.t.size(); ++k)
-    front.row({r.t[k], r.front[k], ritter_front(spec, r.t[k])});
 }
 
 sph::io::JsonObject mobile_bed_summary(const Scene& scene, const MobileBedSpec& spec,

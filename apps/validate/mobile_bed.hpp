@@ -54,15 +54,15 @@ Real water_front(const sph::Particles<2>& p, Real x_gate, Real bin, int water, i
 /// one of them.
 std::vector<Real> profile_times(const MobileBedSpec& spec, Real t_end);
 
-/// Runs `scene` into `run_dir`, sampling the front every spec.interval and the profiles at the
-/// profile times; `extra(t, p)` is called at every sample too.
+/// Runs `scene` into `run_dir`, sampling the front every spec.interval (written to
+/// `csv_dir`/front.csv as it goes: time_s, front_x_m, ritter_x_m) and the profiles at the profile
+/// times; `extra(t, p)` is called at every sample too.
 MobileBedRun run_mobile_bed(const Scene& scene, const Options& opt, const MobileBedSpec& spec,
-                            const std::string& run_dir, const Sampler& extra = {});
+                            const std::string& run_dir, const std::string& csv_dir,
+                            const Sampler& extra = {});
 
-/// profiles.csv (x_m, then surface_tT_m and bed_tT_m per time) and front.csv (time_s,
-/// front_x_m, ritter_x_m) in `dir`.
-void write_mobile_bed_csvs(const std::string& dir, const MobileBedSpec& spec,
-                           const MobileBedRun& r);
+/// profiles.csv in `dir`: x_m, then surface_tT_m and bed_tT_m per profile time T [s].
+void write_profiles_csv(const std::string& dir, const MobileBedRun& r);
 
 /// The summary keys common to both cases, as a JSON object: geometry, bin, per-time profile
 /// summaries, mass per phase, run statistics.

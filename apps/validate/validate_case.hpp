@@ -33,7 +33,7 @@ struct Options {
   std::string command_line;
 };
 
-/// One simulation of a case: its scene and the sub-folder it writes ("" = DIR itself).
+/// One simulation of a case: its scene and the sub-folder of DIR it writes.
 struct Scene {
   std::string label;   ///< for progress lines and tables, e.g. "a = 0.5"
   std::string folder;  ///< sub-folder of DIR for the run folder
@@ -67,10 +67,7 @@ std::string shortest(double v);
 
 // --- running -------------------------------------------------------------------------------
 
-/// A run of one scene into its run folder, stopping exactly at t_start + k * interval
-/// (k = 0, 1, ...) and at the end time to call `sample(sim_time, particles)`; if `done` is given
-/// and returns true after a sample, the run ends there. Returns the summary (steps, wall time,
-/// ...). Throws std::runtime_error if the time step collapses.
+/// What a run did: steps, particles (fluid and wall), where it ended, its cost.
 struct RunResult {
   long steps = 0;
   Index particles = 0;
@@ -79,6 +76,10 @@ struct RunResult {
   int snapshots = 0;
 };
 using Sampler = std::function<void(Real time, const sph::Particles<2>& p)>;
+/// A run of one scene into its run folder `dir`, stopping exactly at t_start + k * interval
+/// (k = 0, 1, ...) and at the end time to call `sample(sim_time, particles)`; if `done` is given
+/// and returns true after a sample, the run ends there. Throws std::runtime_error if the time
+/// step collapses.
 RunResult run_sampled(const Scene& scene, const Options& opt, const std::string& dir, Real interval,
                       const Sampler& sample, const std::function<bool()>& done = {});
 

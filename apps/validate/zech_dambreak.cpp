@@ -26,8 +26,8 @@ std::vector<Scene> scenes(const Options& opt) {
 void run(const Options& opt, const std::vector<Scene>& runs) {
   const Scene& s = runs.at(0);
   const MobileBedSpec spec = spec_of(s.cfg);
-  const MobileBedRun r = run_mobile_bed(s, opt, spec, opt.output + "/" + s.folder);
-  write_mobile_bed_csvs(opt.output, spec, r);
+  const MobileBedRun r = run_mobile_bed(s, opt, spec, opt.output + "/" + s.folder, opt.output);
+  write_profiles_csv(opt.output, r);
 
   // The first sample at which the front is within one bin of the downstream wall.
   Real reached = std::numeric_limits<Real>::quiet_NaN();

@@ -102,12 +102,13 @@ void RunFolder::finish(const StepState& s, const Particles<2>& p,
 }
 
 ProgressLine::ProgressLine(Real t_start, Real t_end, double interval, bool enabled,
-                           std::string label)
+                           std::string label, bool wall_time)
     : t_start_(t_start),
       t_end_(t_end),
       interval_(interval),
       enabled_(enabled),
       label_(std::move(label)),
+      wall_time_(wall_time),
       t0_(clock::now()),
       last_(t0_) {}
 
@@ -121,9 +122,10 @@ void ProgressLine::update(const StepState& s) {
   const double frac = (s.time - t_start_) / (t_end_ - t_start_);
   fmt::print(stderr,
              "  {}t = {:.4f} s of {:.4f} s ({:4.1f}%)  step {}  dt = {:.2e} s ({})  {:.0f} "
-             "steps/s  ETA {}\n",
+             "steps/s  {}ETA {}\n",
              label_, s.time, t_end_, 100 * frac, s.step, s.dt, to_string(s.limit),
-             (s.step - step0_) / el, format_duration(el * (1 - frac) / std::max(frac, 1e-9)));
+             (s.step - step0_) / el, wall_time_ ? "wall " + format_duration(el) + "  " : "",
+             format_duration(el * (1 - frac) / std::max(frac, 1e-9)));
 }
 
 }  // namespace sph

@@ -71,10 +71,12 @@ class RunFolder {
 };
 
 /// A progress line on stderr every `interval` seconds of wall time: simulated time, share done,
-/// step, dt and its limit, steps per second and the estimated time left. `label` starts the line.
+/// step, dt and its limit, steps per second, the wall time so far (if `wall_time`) and the
+/// estimated time left. `label` starts the line.
 class ProgressLine {
  public:
-  ProgressLine(Real t_start, Real t_end, double interval, bool enabled, std::string label = "");
+  ProgressLine(Real t_start, Real t_end, double interval, bool enabled, std::string label = "",
+               bool wall_time = false);
   void update(const StepState& s);
 
  private:
@@ -83,6 +85,7 @@ class ProgressLine {
   double interval_;
   bool enabled_;
   std::string label_;
+  bool wall_time_;
   clock::time_point t0_, last_;
   long step0_ = -1;
 };
