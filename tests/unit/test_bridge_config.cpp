@@ -36,15 +36,19 @@ TEST_CASE("bridge template: bed, reservoir, tailwater and deck in the paper's co
   CHECK(b.x_end() == 7.5);
   REQUIRE(cfg.blocks.size() == 3);
   CHECK(cfg.blocks[0].phase == "sand");
-  CHECK(cfg.blocks[0].min == Vec2(-24.0, -0.5));
+  // 0.5 m of bed is 12.5 layers at dx = 4 cm: rounded to 13, so that the top is at y = 0.
+  CHECK(cfg.blocks[0].min[0] == -24.0);
+  CHECK(cfg.blocks[0].min[1] == Approx(-0.52).epsilon(1e-12));
   CHECK(cfg.blocks[0].max == Vec2(7.5, 0.0));
   CHECK(cfg.blocks[1].max == Vec2(-4.0, 1.5));  // reservoir: Bw = 20 m, Hw = 1.5 m
   CHECK(cfg.blocks[2].min == Vec2(-4.0, 0.0));
   CHECK(cfg.blocks[2].max == Vec2(7.5, 0.25));
-  // The paper's particle counts imply ~48.6 m^2 of fluid: ours is 30 + 15.75 + 2.875 m^2.
+  // The paper's particle counts imply ~48.6 m^2 of fluid: ours is 30 + 31.5 x 0.52 + 2.875 m^2.
   Real total = 0;
   for (const auto& blk : cfg.blocks) total += area(blk);
-  CHECK(total == Approx(48.625));
+  CHECK(total == Approx(30 + 31.5 * 0.52 + 2.875));
+  const auto fine = load_scene_config(kBridge, {"discretisation.dx=0.005"});
+  CHECK(fine.blocks[0].min[1] == Approx(-0.5).epsilon(1e-12));  // a whole number of layers
   REQUIRE(cfg.walls.size() == 2);
   CHECK(cfg.walls[1].shape == "rectangle");
   CHECK(cfg.walls[1].min == Vec2(0.0, 0.5));

@@ -885,6 +885,14 @@ void expand_bridge(const Context& ctx, toml::table& root, SceneConfig& cfg) {
            fmt::format("bridge.tailwater_depth = {} m is out of range: must be < "
                        "bridge.reservoir_height = {} m (a dam break needs a higher reservoir)",
                        b.tailwater_depth, b.reservoir_height));
+  // The bed is a whole number of particle layers, so that its top lies exactly at y = 0 under
+  // the water blocks (a lattice fills whole rows of dx from the floor up: 0.5 m at dx = 4 cm
+  // would leave a 2 cm gap under the water). dx is validated later with [discretisation].
+  if (const toml::node* n = root.at_path("discretisation.dx").node()) {
+    const std::optional<double> dx = n->value<double>();
+    if (dx && *dx > 0 && std::isfinite(*dx))
+      b.bed_thickness = std::max(1.0, std::round(b.bed_thickness / *dx)) * *dx;
+  }
   const Real x0 = b.x_start(), x1 = b.x_end();
   const Real top = b.reservoir_height + b.freeboard;
   if (b.opening_height + b.deck_thickness > top)

@@ -123,14 +123,14 @@ struct BridgeConfig {
   std::string sediment_phase = "sand";  ///< phase of the bed
   Real reservoir_height = 1.5;          ///< [m] Hw: reservoir surface above the initial bed
   Real reservoir_length = 20.0;         ///< [m] Bw
-  Real bed_thickness = 0.5;             ///< [m] sediment layer over the whole flume
-  Real tailwater_depth = 0.25;          ///< [m] still water over the bed downstream of the gate
-  Real deck_length = 3.0;               ///< [m] L, along the flow
-  Real opening_height = 0.5;            ///< [m] hb: deck underside above the initial bed
-  Real deck_thickness = 0.3;            ///< [m]
-  Real gate_to_deck = 4.0;              ///< [m] from the reservoir's end to the deck
-  Real downstream_length = 4.5;         ///< [m] from the deck's downstream edge to the end wall
-  Real freeboard = 0.5;                 ///< [m] tank wall height above the reservoir surface
+  Real bed_thickness = 0.5;  ///< [m] sediment layer over the whole flume, rounded to whole layers
+  Real tailwater_depth = 0.25;   ///< [m] still water over the bed downstream of the gate
+  Real deck_length = 3.0;        ///< [m] L, along the flow
+  Real opening_height = 0.5;     ///< [m] hb: deck underside above the initial bed
+  Real deck_thickness = 0.3;     ///< [m]
+  Real gate_to_deck = 4.0;       ///< [m] from the reservoir's end to the deck
+  Real downstream_length = 4.5;  ///< [m] from the deck's downstream edge to the end wall
+  Real freeboard = 0.5;          ///< [m] tank wall height above the reservoir surface
   Real x_gate() const noexcept { return -gate_to_deck; }
   Real x_start() const noexcept { return x_gate() - reservoir_length; }
   Real x_end() const noexcept { return deck_length + downstream_length; }
