@@ -6,6 +6,19 @@ add_test(NAME "cli: sph_run writes a complete run folder"
 set_tests_properties("cli: bad input gives one-line errors and writes nothing"
   "cli: sph_run writes a complete run folder" PROPERTIES LABELS cli
   ENVIRONMENT OMP_NUM_THREADS=1)
+
+# validate: errors, and a short run of each case (each a few seconds on one thread).
+foreach(mode errors granular_collapse zech_dambreak flume_case2)
+  set(name "cli: validate ${mode}")
+  if(mode STREQUAL errors)
+    set(name "cli: validate: unknown case, bad --set, usage and folder errors")
+  endif()
+  add_test(NAME "${name}"
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_validate.sh $<TARGET_FILE:validate>
+      ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/validate_${mode} ${mode})
+  set_tests_properties("${name}" PROPERTIES LABELS cli ENVIRONMENT OMP_NUM_THREADS=1 TIMEOUT 120)
+endforeach()
+
 add_test(NAME "cli: bridge_scour writes every output, exact mass, no particle lost"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_bridge_scour.sh $<TARGET_FILE:bridge_scour> ${CMAKE_CURRENT_BINARY_DIR}/bridge_scour)
 set_tests_properties("cli: bridge_scour writes every output, exact mass, no particle lost"
