@@ -1,0 +1,49 @@
+#pragma once
+/// A sweep file (configs/scour_sweep.toml) as plain data: the grid of bridge-scour cases that
+/// `scour_sweep` runs, opening heights x sediment densities, each case the base scene with a few
+/// overrides. Parsing (toml++) lives in src/scene/sweep_config.cpp; docs/bridge.md ("Sweeps")
+/// documents every key.
+#include <sph/core/error.hpp>
+#include <sph/core/types.hpp>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace sph {
+
+/// One case of a sweep: the base scene with hb and rho_s set.
+struct SweepCase {
+  int index = 0;              ///< K, 0-based: densities outer, opening heights inner
+  Real opening_height = 0;    ///< [m] hb, written to bridge.opening_height
+  Real sediment_density = 0;  ///< [kg/m^3] rho_s, written to phases.SEDIMENT.rho0
+  std::string folder;         ///< "case_K_hbHB_rhoRHO", e.g. "case_3_hb0.5_rho2000"
+};
+
+/// A validated sweep file. Every list is non-empty, its values finite, positive and distinct.
+struct SweepConfig {
+  std::string source;                    ///< the file it came from (or the name given)
+  std::string title;                     ///< free text
+  std::string scene;                     ///< base scene file; relative paths are resolved
+                                         ///< against the sweep file's folder; "" = not given
+  std::vector<Real> opening_heights;     ///< [m] hb values, > 0
+  std::vector<Real> sediment_densities;  ///< [kg/m^3] rho_s values, > 0 and <= 1e5
+  std::vector<std::string> sets;         ///< "key=value" scene overrides for every case
+
+  /// The cross product, K = i_rho * opening_heights.size() + i_hb.
+  std::vector<SweepCase> cases() const;
+};
+
+/// The scene overrides that make case `c` out of the base scene: bridge.opening_height and
+/// phases.`sediment_phase`.rho0, written so that they read back exactly.
+std::vector<std::string> sweep_case_overrides(const SweepCase& c,
+                                              const std::string& sediment_phase);
+
+/// Parses and validates a sweep file. Throws ConfigError naming the file, line, key and allowed
+/// range on any problem (unknown key, wrong type, empty list, non-positive or repeated value).
+SweepConfig load_sweep_config(const std::string& path);
+
+/// As load_sweep_config, from text in memory; `source` names it in error messages and is the
+/// folder relative scene paths are resolved against.
+SweepConfig parse_sweep_config(std::string_view text, const std::string& source);
+
+}  // namespace sph

@@ -1,0 +1,234 @@
+// Sweep-file parser: TOML (toml++) -> validated SweepConfig (sph/scene/sweep_config.hpp).
+// The format is five top-level keys; docs/bridge.md ("Sweeps") documents them.
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <sph/scene/sweep_config.hpp>
+#include <sstream>
+
+namespace sph {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// The keys of a sweep file, in the order docs/bridge.md lists them.
+constexpr std::string_view kKeys[] = {"title", "scene", "opening_heights", "sediment_densities",
+                                      "set"};
+
+/// The keys of the scene the sweep sets itself; a `set` entry may not change them.
+constexpr std::string_view kAxisKeys[] = {"bridge.opening_height"};
+
+std::string allowed_keys() {
+  std::string s;
+  for (std::size_t k = 0; k < std::size(kKeys); ++k)
+    s += (k ? ", '" : "'") + std::string(kKeys[k]) + "'";
+  return s;
+}
+
+/// Levenshtein distance, for "did you mean" hints.
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j)
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] != b[j - 1])});
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+/// "a string (\"x\")", "an integer (3)", ...: what a node holds, for type errors.
+std::string describe(const toml::node& n) {
+  if (const auto* s = n.as_string()) return fmt::format("a string (\"{}\")", s->get());
+  if (const auto* i = n.as_integer()) return fmt::format("an integer ({})", i->get());
+  if (const auto* f = n.as_floating_point())
+    return fmt::format("a floating-point number ({})", f->get());
+  if (const auto* b = n.as_boolean()) return fmt::format("a boolean ({})", b->get());
+  if (n.is_array()) return "an array";
+  if (n.is_table()) return "a table";
+  return "a date or time";
+}
+
+/// Numbers in mathematical text: 1800 for 1800.0, 0.5 for 0.5.
+std::string num(Real v) { return fmt::format("{}", v); }
+
+/// A number written as a TOML float that reads back exactly (shortest round-trip digits).
+std::string toml_float(Real v) {
+  std::string s = fmt::format("{}", v);
+  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
+  return s;
+}
+
+class Reader {
+ public:
+  Reader(const toml::table& root, std::string source) : root_(root), source_(std::move(source)) {}
+
+  [[noreturn]] void fail(const toml::node* n, const std::string& key, const std::string& msg) {
+    const int line = n ? static_cast<int>(n->source().begin.line) : 0;
+    throw ConfigError(source_, key, msg, line);
+  }
+
+  void check_unknown_keys() {
+    for (auto&& [k, v] : root_) {
+      const std::string_view key = k.str();
+      if (std::find(std::begin(kKeys), std::end(kKeys), key) != std::end(kKeys)) continue;
+      std::string msg = fmt::format("unknown key; a sweep file has the keys {}", allowed_keys());
+      std::string_view best;
+      std::size_t best_d = 4;
+      for (auto c : kKeys)
+        if (const std::size_t d = edit_distance(key, c); d < best_d) best_d = d, best = c;
+      if (!best.empty())
+        msg = fmt::format(
+            "unknown key (did you mean '{}'?); a sweep file has "
+            "the keys {}",
+            best, allowed_keys());
+      if (v.is_table())
+        msg += " (a sweep file has no tables: put the keys at the top, before any [table])";
+      const int line = static_cast<int>(k.source().begin.line > 0 ? k.source().begin.line
+                                                                  : v.source().begin.line);
+      throw ConfigError(source_, std::string(key), msg, line);
+    }
+  }
+
+  std::string string(std::string_view key, const std::string& def) {
+    const toml::node* n = root_.get(key);
+    if (!n) return def;
+    if (const auto* s = n->as_string()) return s->get();
+    fail(n, std::string(key), fmt::format("wrong type: expected a string, got {}", describe(*n)));
+  }
+
+  /// A required, non-empty array of distinct finite numbers, each > 0 (and <= hi if hi > 0).
+  std::vector<Real> numbers(std::string_view key, std::string_view unit, Real hi) {
+    const std::string k(key);
+    const std::string range = hi > 0 ? fmt::format("> 0 {} and <= {} {}", unit, num(hi), unit)
+                                     : fmt::format("> 0 {}", unit);
+    const std::string what = fmt::format("a non-empty array of distinct numbers, each {}", range);
+    const toml::node* n = root_.get(key);
+    if (!n) fail(nullptr, k, fmt::format("required key '{}' is missing; expected {}", k, what));
+    const toml::array* a = n->as_array();
+    if (!a) fail(n, k, fmt::format("wrong type: expected {}, got {}", what, describe(*n)));
+    if (a->empty()) fail(n, k, fmt::format("empty list; expected {}", what));
+    std::vector<Real> out;
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      const toml::node& e = *a->get(i);
+      const std::string ek = fmt::format("{}[{}]", k, i);
+      std::optional<Real> v;
+      if (const auto* f = e.as_floating_point()) v = f->get();
+      if (const auto* d = e.as_integer()) v = static_cast<Real>(d->get());
+      if (!v)
+        fail(&e, ek, fmt::format("wrong type: expected a number {}, got {}", range, describe(e)));
+      if (!(std::isfinite(*v) && *v > 0 && (hi <= 0 || *v <= hi)))
+        fail(&e, ek, fmt::format("{} {} is out of range: must be {}", num(*v), unit, range));
+      for (std::size_t j = 0; j < out.size(); ++j)
+        if (out[j] == *v)
+          fail(&e, ek,
+               fmt::format("{} {} repeats {}[{}]: each value must be distinct", num(*v), unit, k,
+                           j));
+      out.push_back(*v);
+    }
+    return out;
+  }
+
+  /// The optional array of "key=value" strings.
+  std::vector<std::string> sets(std::string_view key) {
+    const std::string k(key);
+    const std::string what = "an array of \"key=value\" strings, e.g. [\"time.end=2.0\"]";
+    const toml::node* n = root_.get(key);
+    if (!n) return {};
+    const toml::array* a = n->as_array();
+    if (!a) fail(n, k, fmt::format("wrong type: expected {}, got {}", what, describe(*n)));
+    std::vector<std::string> out;
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      const toml::node& e = *a->get(i);
+      const std::string ek = fmt::format("{}[{}]", k, i);
+      const auto* s = e.as_string();
+      if (!s) fail(&e, ek, fmt::format("wrong type: expected {}, got {}", what, describe(e)));
+      const std::string& text = s->get();
+      const std::size_t eq = text.find('=');
+      std::string path = eq == std::string::npos ? "" : text.substr(0, eq);
+      path.erase(0, path.find_first_not_of(" \t"));
+      path.erase(path.find_last_not_of(" \t") + 1);
+      if (eq == std::string::npos || path.empty() || eq + 1 >= text.size())
+        fail(&e, ek, fmt::format("malformed override \"{}\"; expected {}", text, what));
+      for (auto axis : kAxisKeys)
+        if (path == axis)
+          fail(&e, ek,
+               fmt::format("\"{}\" sets the sweep's own axis; list the values in "
+                           "'opening_heights' instead",
+                           text));
+      out.push_back(text);
+    }
+    return out;
+  }
+
+  const toml::table& root_;
+  std::string source_;
+};
+
+}  // namespace
+
+std::vector<SweepCase> SweepConfig::cases() const {
+  std::vector<SweepCase> out;
+  for (Real rho : sediment_densities)
+    for (Real hb : opening_heights) {
+      SweepCase c;
+      c.index = static_cast<int>(out.size());
+      c.opening_height = hb;
+      c.sediment_density = rho;
+      c.folder = fmt::format("case_{}_hb{}_rho{}", c.index, num(hb), num(rho));
+      out.push_back(std::move(c));
+    }
+  return out;
+}
+
+std::vector<std::string> sweep_case_overrides(const SweepCase& c,
+                                              const std::string& sediment_phase) {
+  return {"bridge.opening_height=" + toml_float(c.opening_height),
+          "phases." + sediment_phase + ".rho0=" + toml_float(c.sediment_density)};
+}
+
+SweepConfig parse_sweep_config(std::string_view text, const std::string& source) {
+  toml::table root;
+  try {
+    root = toml::parse(text, std::string_view(source));
+  } catch (const toml::parse_error& e) {
+    throw ConfigError(source, "", fmt::format("malformed TOML: {}", e.description()),
+                      static_cast<int>(e.source().begin.line));
+  }
+  Reader r(root, source);
+  r.check_unknown_keys();
+  SweepConfig cfg;
+  cfg.source = source;
+  cfg.title = r.string("title", "");
+  cfg.scene = r.string("scene", "");
+  if (root.get("scene") && cfg.scene.empty())
+    r.fail(root.get("scene"), "scene",
+           "empty path; expected the base scene file, e.g. "
+           "\"bridge_scour.toml\" (relative to this file's folder)");
+  if (!cfg.scene.empty() && fs::path(cfg.scene).is_relative())
+    cfg.scene = (fs::path(source).parent_path() / cfg.scene).lexically_normal().string();
+  cfg.opening_heights = r.numbers("opening_heights", "m", 0);
+  cfg.sediment_densities = r.numbers("sediment_densities", "kg/m^3", 1e5);
+  cfg.sets = r.sets("set");
+  return cfg;
+}
+
+SweepConfig load_sweep_config(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    throw ConfigError(path, "", fmt::format("cannot open sweep file: {}", std::strerror(errno)));
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw ConfigError(path, "", "cannot read sweep file");
+  return parse_sweep_config(text.str(), path);
+}
+
+}  // namespace sph

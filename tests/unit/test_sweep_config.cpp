@@ -1,0 +1,107 @@
+// The sweep file of scour_sweep (configs/scour_sweep.toml): the cases it defines and the errors
+// that protect it.
+#include <catch2/catch.hpp>
+#include <sph/scene/config.hpp>
+#include <sph/scene/sweep_config.hpp>
+#include <string>
+
+using namespace sph;
+
+namespace {
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_sweep_config(text, "dir/sweep.toml");
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+const std::string kAxes = "opening_heights = [0.3, 0.5]\nsediment_densities = [1800, 2000.0]\n";
+
+}  // namespace
+
+TEST_CASE("sweep file: the repository's sweep is the paper's 5 x 3 grid on the bridge scene",
+          "[sweep]") {
+  const auto cfg = load_sweep_config(std::string(SPH_SOURCE_DIR) + "/configs/scour_sweep.toml");
+  CHECK(cfg.opening_heights == std::vector<Real>{0.3, 0.4, 0.5, 0.6, 0.7});
+  CHECK(cfg.sediment_densities == std::vector<Real>{1800, 2000, 2200});
+  CHECK(cfg.scene == std::string(SPH_SOURCE_DIR) + "/configs/bridge_scour.toml");
+  const auto cases = cfg.cases();
+  REQUIRE(cases.size() == 15);
+  CHECK(cases[7].index == 7);
+  CHECK(cases[7].opening_height == 0.5);
+  CHECK(cases[7].sediment_density == 2000);
+  CHECK(cases[7].folder == "case_7_hb0.5_rho2000");
+  // Each case's overrides read back exactly in the base scene.
+  std::vector<std::string> set = cfg.sets;
+  for (const auto& s : sweep_case_overrides(cases[7], "sand")) set.push_back(s);
+  const auto scene = load_scene_config(cfg.scene, set);
+  CHECK(scene.bridge.opening_height == 0.5);
+  CHECK(scene.phases[scene.phase_index("sand")].rho0 == 2000);
+  CHECK_FALSE(scene.output.snapshots);
+}
+
+TEST_CASE("sweep file: defaults, integers, relative and absolute scene paths", "[sweep]") {
+  auto cfg = parse_sweep_config(kAxes, "dir/sweep.toml");
+  CHECK(cfg.scene.empty());
+  CHECK(cfg.sets.empty());
+  CHECK(cfg.sediment_densities == std::vector<Real>{1800, 2000});
+  CHECK(cfg.cases()[1].folder == "case_1_hb0.5_rho1800");
+  CHECK(cfg.cases()[2].folder == "case_2_hb0.3_rho2000");
+  cfg = parse_sweep_config("scene = \"../configs/b.toml\"\n" + kAxes, "dir/sweep.toml");
+  CHECK(cfg.scene == "configs/b.toml");
+  cfg = parse_sweep_config("scene = \"/abs/b.toml\"\nset = [\"time.end=0.5\"]\n" + kAxes, "x");
+  CHECK(cfg.scene == "/abs/b.toml");
+  CHECK(cfg.sets == std::vector<std::string>{"time.end=0.5"});
+  SweepCase c;
+  c.opening_height = 0.1 + 0.2;  // 0.30000000000000004: written with every digit it needs
+  c.sediment_density = 1800;
+  CHECK(sweep_case_overrides(c, "grains") ==
+        std::vector<std::string>{"bridge.opening_height=0.30000000000000004",
+                                 "phases.grains.rho0=1800.0"});
+}
+
+TEST_CASE("sweep file: bad input names the file, line, key and allowed range", "[sweep]") {
+  using Catch::Matchers::Contains;
+  CHECK_THAT(error_of(kAxes + "opening_height = [0.5]\n"),
+             Contains("dir/sweep.toml:3: key 'opening_height': unknown key (did you mean "
+                      "'opening_heights'?)"));
+  CHECK_THAT(error_of(kAxes + "[bridge]\nx = 1\n"),
+             Contains("key 'bridge': unknown key") && Contains("no tables"));
+  CHECK_THAT(
+      error_of("opening_heights = []\nsediment_densities = [1800]\n"),
+      Contains("dir/sweep.toml:1: key 'opening_heights': empty list") && Contains("each > 0 m"));
+  CHECK_THAT(error_of("opening_heights = [0.5]\nsediment_densities = [1800, -1]\n"),
+             Contains("dir/sweep.toml:2: key 'sediment_densities[1]': -1 kg/m^3 is out of "
+                      "range: must be > 0 kg/m^3 and <= 100000 kg/m^3"));
+  CHECK_THAT(error_of("opening_heights = [0.5, 0]\nsediment_densities = [1800]\n"),
+             Contains("key 'opening_heights[1]': 0 m is out of range: must be > 0 m"));
+  CHECK_THAT(error_of("opening_heights = [0.5, nan]\nsediment_densities = [1800]\n"),
+             Contains("key 'opening_heights[1]'") && Contains("out of range"));
+  CHECK_THAT(error_of("opening_heights = [0.5, 0.5]\nsediment_densities = [1800]\n"),
+             Contains("key 'opening_heights[1]': 0.5 m repeats opening_heights[0]"));
+  CHECK_THAT(error_of("sediment_densities = [1800]\n"),
+             Contains("dir/sweep.toml: key 'opening_heights': required key"));
+  CHECK_THAT(error_of("opening_heights = 0.5\nsediment_densities = [1800]\n"),
+             Contains("key 'opening_heights': wrong type: expected a non-empty array"));
+  CHECK_THAT(error_of("opening_heights = [\"a\"]\nsediment_densities = [1800]\n"),
+             Contains("key 'opening_heights[0]': wrong type: expected a number > 0 m, got a "
+                      "string"));
+  CHECK_THAT(error_of(kAxes + "set = [\"time.end\"]\n"),
+             Contains("dir/sweep.toml:3: key 'set[0]': malformed override \"time.end\""));
+  CHECK_THAT(error_of(kAxes + "set = [\"bridge.opening_height=0.4\"]\n"),
+             Contains("key 'set[0]'") && Contains("sweep's own axis"));
+  CHECK_THAT(error_of(kAxes + "set = [1]\n"), Contains("key 'set[0]': wrong type"));
+  CHECK_THAT(error_of(kAxes + "scene = \"\"\n"), Contains("key 'scene': empty path"));
+  CHECK_THAT(error_of(kAxes + "scene = 3\n"), Contains("key 'scene': wrong type"));
+  CHECK_THAT(error_of(kAxes + "opening_heights = [1]\n"), Contains("malformed TOML"));
+  CHECK_THAT(error_of("x"), Contains("dir/sweep.toml:1: malformed TOML"));
+  try {
+    load_sweep_config("/nonexistent/sweep.toml");
+    FAIL("no error");
+  } catch (const ConfigError& e) {
+    CHECK_THAT(e.what(), Contains("/nonexistent/sweep.toml: cannot open sweep file"));
+  }
+}
