@@ -7,3 +7,9 @@ endforeach()
 add_executable(bridge_scour bridge_scour.cpp)
 target_link_libraries(bridge_scour PRIVATE sph::sph CLI11::CLI11 fmt::fmt OpenMP::OpenMP_CXX)
 target_compile_definitions(bridge_scour PRIVATE SPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# scour_sweep: bridge_scour over opening heights x sediment densities (docs/bridge.md, "Sweeps").
+add_executable(scour_sweep scour_sweep.cpp)
+target_link_libraries(scour_sweep PRIVATE sph::sph CLI11::CLI11 fmt::fmt)
+target_compile_definitions(scour_sweep PRIVATE SPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(scour_sweep bridge_scour)  # it runs the bridge_scour next to it

@@ -10,3 +10,7 @@ add_test(NAME "cli: bridge_scour writes every output, exact mass, no particle lo
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_bridge_scour.sh $<TARGET_FILE:bridge_scour> ${CMAKE_CURRENT_BINARY_DIR}/bridge_scour)
 set_tests_properties("cli: bridge_scour writes every output, exact mass, no particle lost"
   PROPERTIES LABELS cli ENVIRONMENT OMP_NUM_THREADS=1)
+add_test(NAME "cli: scour_sweep local mode: sweep.csv, plots, reruns skip finished cases, failures reported"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_scour_sweep.sh $<TARGET_FILE:scour_sweep> ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scour_sweep)
+set_tests_properties("cli: scour_sweep local mode: sweep.csv, plots, reruns skip finished cases, failures reported"
+  PROPERTIES LABELS cli ENVIRONMENT OMP_NUM_THREADS=1 TIMEOUT 300)

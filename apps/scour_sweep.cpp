@@ -1,0 +1,690 @@
+// scour_sweep: bridge_scour over a grid of opening heights x sediment densities (the seed
+// paper's section 5), each case a bridge_scour subprocess in its own folder.
+//   scour_sweep --config FILE --output OUT [--jobs J] [--threads-per-case T] [--set key=value ...]
+//   scour_sweep ... --list | --case K | --merge          (distributed mode: Slurm, GNU parallel)
+// Writes OUT/case_K_hbHB_rhoRHO/ (bridge_scour's run folder, bridge_scour.log, status.json),
+// OUT/sweep.csv, OUT/sweep.json, OUT/scour_vs_hb.png and OUT/scour_vs_rho.png
+// (scripts/plot_sweep.py). docs/bridge.md ("Sweeps") describes the modes and every output.
+// Exit codes: 0 every case done, 1 usage error, 2 sweep- or scene-file error (nothing written),
+// 3 output-folder error, 4 a case failed or (--merge) is not finished.
+#include <fcntl.h>
+#include <fmt/core.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <sph/io/text_output.hpp>
+#include <sph/scene/config.hpp>
+#include <sph/scene/run_folder.hpp>
+#include <sph/scene/sweep_config.hpp>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "sweep/json_reader.hpp"
+#include "sweep/subprocess.hpp"
+
+#ifndef SPH_SOURCE_DIR
+#define SPH_SOURCE_DIR "."
+#endif
+
+namespace {
+
+namespace fs = std::filesystem;
+using sph::Real;
+using clock_type = std::chrono::steady_clock;
+
+constexpr int kExitUsage = 1, kExitConfig = 2, kExitOutput = 3, kExitCases = 4;
+
+struct Options {
+  std::string config = std::string(SPH_SOURCE_DIR) + "/configs/scour_sweep.toml";
+  std::string output = "out/scour_sweep";
+  std::vector<std::string> sets;
+  int jobs = 0, threads = 0;  ///< 0: chosen from the core count
+  bool list = false, merge = false;
+  int case_index = -1;
+  std::string app;  ///< bridge_scour; "" = next to this executable
+  bool quiet = false;
+};
+
+/// One case, ready to run: its scene overrides and the hash of its resolved scene.
+struct Case {
+  sph::SweepCase c;
+  std::vector<std::string>
+      sets;                 ///< the sweep's overrides, then the command line's, then hb, rho_s
+  std::string config_hash;  ///< FNV-1a of the resolved scene (docs/config.md's run.json)
+};
+
+struct Plan {
+  sph::SweepConfig sweep;
+  std::string scene;              ///< absolute path of the base scene
+  std::string sediment_phase;     ///< the [bridge] table's sediment phase
+  std::vector<std::string> sets;  ///< every case's overrides: the sweep file's, the command line's
+  std::vector<Case> cases;
+};
+
+/// 64-bit FNV-1a, as 16 hex digits: stable across runs, builds and machines.
+std::string fnv1a(const std::string& s) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (unsigned char ch : s) h = (h ^ ch) * 0x100000001b3ull;
+  return fmt::format("{:016x}", h);
+}
+
+std::string override_path(const std::string& set) {
+  std::string p = set.substr(0, set.find('='));
+  p.erase(0, p.find_first_not_of(" \t"));
+  p.erase(p.find_last_not_of(" \t") + 1);
+  return p;
+}
+
+/// "MESSAGE" of a ConfigError's "FILE[:LINE]: key 'KEY': MESSAGE".
+std::string message_of(const sph::ConfigError& e) {
+  const std::string w = e.what(), k = "key '" + e.key() + "': ";
+  const std::size_t at = e.key().empty() ? std::string::npos : w.find(k);
+  return at == std::string::npos ? w : w.substr(at + k.size());
+}
+
+/// The base scene with the sweep's and the command line's overrides. An error caused by one of
+/// the sweep file's `set` entries, or a scene file that cannot be opened, names the sweep file.
+sph::SceneConfig load_base_scene(const Plan& plan, std::size_t n_file_sets) {
+  try {
+    return sph::load_scene_config(plan.scene, plan.sets);
+  } catch (const sph::ConfigError& e) {
+    if (e.file() != "--set") {
+      if (e.line() == 0 && e.key().empty() && !fs::exists(plan.scene))
+        throw sph::ConfigError(plan.sweep.source, "scene", e.what());
+      throw;
+    }
+    for (std::size_t k = plan.sets.size(); k-- > 0;) {
+      const std::string path = override_path(plan.sets[k]);
+      if (e.key().rfind(path, 0) != 0 && path.rfind(e.key(), 0) != 0) continue;
+      if (k >= n_file_sets) break;  // the command line's: the error says "--set" already
+      throw sph::ConfigError(plan.sweep.source, fmt::format("set[{}]", k),
+                             fmt::format("\"{}\": {}", plan.sets[k], message_of(e)));
+    }
+    throw;
+  }
+}
+
+/// The scene of one case. The base scene is valid, so an error is the case's hb or rho_s: it
+/// names the sweep file's list that holds the culprit.
+sph::SceneConfig load_case_scene(const Plan& plan, const Case& k) {
+  try {
+    return sph::load_scene_config(plan.scene, k.sets);
+  } catch (const sph::ConfigError& e) {
+    std::vector<std::string> hb_only = plan.sets;
+    hb_only.push_back(k.sets[plan.sets.size()]);  // bridge.opening_height=HB
+    bool hb_bad = false;
+    try {
+      sph::load_scene_config(plan.scene, hb_only);
+    } catch (const sph::ConfigError&) {
+      hb_bad = true;
+    }
+    throw sph::ConfigError(
+        plan.sweep.source, hb_bad ? "opening_heights" : "sediment_densities",
+        fmt::format("case {} (hb = {} m, rho_s = {} kg/m^3) is not a valid scene: {}", k.c.index,
+                    k.c.opening_height, k.c.sediment_density, e.what()));
+  }
+}
+
+/// Reads and checks the sweep file, the base scene and every case's scene: any problem throws
+/// ConfigError before anything is written.
+Plan make_plan(const Options& opt) {
+  Plan plan;
+  plan.sweep = sph::load_sweep_config(opt.config);
+  const std::string scene = plan.sweep.scene.empty()
+                                ? std::string(SPH_SOURCE_DIR) + "/configs/bridge_scour.toml"
+                                : plan.sweep.scene;
+  plan.scene = fs::absolute(scene).lexically_normal().string();
+  std::vector<std::string> sets = plan.sweep.sets;
+  for (const std::string& s : opt.sets) {
+    if (s.find('=') == std::string::npos || override_path(s).empty())
+      throw sph::ConfigError("--set", s,
+                             "malformed override; expected key=value, e.g. time.end=0.5");
+    if (override_path(s) == "bridge.opening_height")
+      throw sph::ConfigError(
+          "--set", "bridge.opening_height",
+          "the sweep sets it: list the values in 'opening_heights' of " + opt.config);
+    sets.push_back(s);
+  }
+  plan.sets = sets;
+  const std::size_t n_file = plan.sweep.sets.size();
+  const sph::SceneConfig base = load_base_scene(plan, n_file);
+  if (!base.bridge.enabled)
+    throw sph::ConfigError(plan.sweep.source, "scene",
+                           fmt::format("{} has no [bridge] table: scour_sweep runs bridge_scour, "
+                                       "whose scenes do (see configs/bridge_scour.toml)",
+                                       plan.scene));
+  plan.sediment_phase = base.bridge.sediment_phase;
+  if (base.phase_index(plan.sediment_phase) < 0)
+    throw sph::ConfigError(plan.scene, "bridge.sediment_phase",
+                           "names phase \"" + plan.sediment_phase + "\", which is not in [phases]");
+  const std::string rho_key = "phases." + plan.sediment_phase + ".rho0";
+  for (std::size_t k = 0; k < sets.size(); ++k)
+    if (override_path(sets[k]) == rho_key)
+      throw k < n_file
+          ? sph::ConfigError(plan.sweep.source, fmt::format("set[{}]", k),
+                             "\"" + sets[k] +
+                                 "\" sets the sweep's own axis; list the values in "
+                                 "'sediment_densities' instead")
+          : sph::ConfigError(
+                "--set", rho_key,
+                "the sweep sets it: list the values in 'sediment_densities' of " + opt.config);
+  for (const sph::SweepCase& c : plan.sweep.cases()) {
+    Case k{c, sets, {}};
+    for (const std::string& s : sph::sweep_case_overrides(c, plan.sediment_phase))
+      k.sets.push_back(s);
+    k.config_hash = fnv1a(load_case_scene(plan, k).resolved_json);
+    plan.cases.push_back(std::move(k));
+  }
+  return plan;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Case folders
+
+struct Folders {
+  fs::path out;
+  fs::path final_dir(const Case& k) const { return out / k.c.folder; }
+  fs::path partial_dir(const Case& k) const { return out / (k.c.folder + ".partial"); }
+  fs::path lock_file(const Case& k) const { return out / ".locks" / (k.c.folder + ".lock"); }
+};
+
+/// What a case folder holds. "ok": finished with this sweep's settings; "failed": bridge_scour
+/// exited non-zero; "stale": finished with other settings; "incomplete": a run was killed (or
+/// runs now); "missing": never started.
+struct CaseState {
+  std::string status = "missing";
+  int exit_code = -1;
+  double runtime_s = NAN;
+  std::unique_ptr<sweep::Json> summary;
+};
+
+CaseState case_state(const Folders& f, const Case& k) {
+  CaseState s;
+  const fs::path dir = f.final_dir(k);
+  std::error_code ec;
+  if (!fs::exists(dir, ec)) {
+    if (fs::exists(f.partial_dir(k), ec)) s.status = "incomplete";
+    return s;
+  }
+  const auto st = sweep::read_json_file((dir / "status.json").string());
+  if (!st) {
+    s.status = "incomplete";
+    return s;
+  }
+  const sweep::Json* status = st->get("status");
+  const sweep::Json* code = st->get("exit_code");
+  const sweep::Json* rt = st->get("runtime_s");
+  const sweep::Json* hash = st->get("config_hash");
+  if (code && code->is_number()) s.exit_code = static_cast<int>(code->number);
+  if (rt && rt->is_number()) s.runtime_s = rt->number;
+  if (!status || status->string != "ok") {
+    s.status = "failed";
+    return s;
+  }
+  if (!hash || hash->string != k.config_hash) {
+    s.status = "stale";
+    return s;
+  }
+  s.summary = sweep::read_json_file((dir / "summary.json").string());
+  const auto run = sweep::read_json_file((dir / "run.json").string());
+  const sweep::Json* completed = run ? run->get("completed") : nullptr;
+  s.status = s.summary && completed && completed->is_true() ? "ok" : "incomplete";
+  return s;
+}
+
+/// An exclusive lock on the case (flock on OUT/FOLDER.lock), so that two sweeps sharing OUT never
+/// run the same case at once. Released when the object goes.
+class CaseLock {
+ public:
+  explicit CaseLock(const fs::path& file) {
+    std::error_code ec;
+    fs::create_directories(file.parent_path(), ec);
+    fd_ = open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) return;  // no lock possible (read-only folder): the run itself will say
+    if (flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      held_elsewhere_ = errno == EWOULDBLOCK;
+      close(fd_);
+      fd_ = -1;
+    }
+  }
+  ~CaseLock() {
+    if (fd_ >= 0) close(fd_);
+  }
+  CaseLock(const CaseLock&) = delete;
+  CaseLock& operator=(const CaseLock&) = delete;
+  bool held_elsewhere() const noexcept { return held_elsewhere_; }
+
+ private:
+  int fd_ = -1;
+  bool held_elsewhere_ = false;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Running cases
+
+std::string hms(double s) {
+  const long t = std::lround(s);
+  return t >= 3600 ? fmt::format("{}:{:02}:{:02}", t / 3600, t / 60 % 60, t % 60)
+                   : fmt::format("{:02}:{:02}", t / 60, t % 60);
+}
+
+std::string describe(const Case& k) {
+  return fmt::format("case {} (hb = {} m, rho_s = {} kg/m^3)", k.c.index, k.c.opening_height,
+                     k.c.sediment_density);
+}
+
+class Runner {
+ public:
+  Runner(const Plan& plan, const Options& opt, std::string app, int threads)
+      : plan_(plan), opt_(opt), app_(std::move(app)), threads_(threads), t0_(clock_type::now()) {
+    folders_.out = fs::path(opt.output);
+  }
+
+  /// Runs the unfinished cases among `which`, `jobs` at a time. Returns the number that did not
+  /// end "ok" (failed, or left to another sweep holding their lock).
+  int run(const std::vector<int>& which, int jobs) {
+    std::vector<const Case*> todo;
+    int not_ok = 0;
+    for (int i : which) {
+      const Case& k = plan_.cases[static_cast<std::size_t>(i)];
+      const CaseState s = case_state(folders_, k);
+      if (s.status == "ok") {
+        say("{} finished earlier: skipped", describe(k));
+        continue;
+      }
+      todo.push_back(&k);
+    }
+    jobs = std::max(1, std::min(jobs, static_cast<int>(todo.size())));
+    if (!todo.empty())
+      say("{} case{} to run, {} at a time with {} thread{} each", todo.size(),
+          todo.size() == 1 ? "" : "s", jobs, threads_, threads_ == 1 ? "" : "s");
+    std::size_t next = 0;
+    while (next < todo.size() || !running_.empty()) {
+      while (next < todo.size() && static_cast<int>(running_.size()) < jobs)
+        if (!start(*todo[next++])) ++not_ok;
+      if (running_.empty()) continue;
+      const sweep::ChildExit e = sweep::wait_any();
+      if (e.pid < 0) break;
+      auto it = running_.find(e.pid);
+      if (it == running_.end()) continue;
+      if (!finish(it->second, e)) ++not_ok;
+      running_.erase(it);
+    }
+    return not_ok;
+  }
+
+ private:
+  struct Job {
+    const Case* k;
+    clock_type::time_point t0;
+    std::unique_ptr<CaseLock> lock;
+  };
+
+  template <class... A>
+  void say(fmt::format_string<A...> f, A&&... a) {
+    if (opt_.quiet) return;
+    const double el = std::chrono::duration<double>(clock_type::now() - t0_).count();
+    fmt::print("scour_sweep [{}] {}\n", hms(el), fmt::format(f, std::forward<A>(a)...));
+    std::fflush(stdout);
+  }
+
+  /// Clears what an earlier attempt left and starts bridge_scour; false if the case could not
+  /// be started (another sweep holds it, or its folder cannot be written).
+  bool start(const Case& k) {
+    auto lock = std::make_unique<CaseLock>(folders_.lock_file(k));
+    if (lock->held_elsewhere()) {
+      say("{} is running in another sweep (its lock {} is held): left to it", describe(k),
+          folders_.lock_file(k).string());
+      return false;
+    }
+    const CaseState before = case_state(folders_, k);
+    const fs::path part = folders_.partial_dir(k), dir = folders_.final_dir(k);
+    std::error_code ec;
+    fs::remove_all(part, ec);
+    if (!ec) fs::remove_all(dir, ec);
+    if (!ec) fs::create_directories(part, ec);
+    if (ec) {
+      say("{} FAILED: cannot prepare {}: {}", describe(k), part.string(), ec.message());
+      return false;
+    }
+    std::vector<std::string> argv = {app_,
+                                     "--config",
+                                     plan_.scene,
+                                     "--output",
+                                     fs::absolute(part).string(),
+                                     "--overwrite",
+                                     "--threads",
+                                     std::to_string(threads_)};
+    for (const std::string& s : k.sets) argv.insert(argv.end(), {"--set", s});
+    const std::string log = (part / "bridge_scour.log").string();
+    {
+      std::FILE* f = std::fopen(log.c_str(), "w");  // the command first, then its output
+      if (f) {
+        std::string cmd;
+        for (const auto& a : argv) cmd += (cmd.empty() ? "" : " ") + a;
+        fmt::print(f, "# scour_sweep: OMP_NUM_THREADS={} {}\n", threads_, cmd);
+        std::fclose(f);
+      }
+    }
+    const pid_t pid = sweep::spawn_logged(argv, log, threads_);
+    const char* why = before.status == "failed" ? " (it failed before: re-running)"
+                      : before.status == "incomplete"
+                          ? " (an earlier run was cut short: re-running)"
+                      : before.status == "stale" ? " (its settings changed: re-running)"
+                                                 : "";
+    say("{} started{}", describe(k), why);
+    running_.emplace(pid, Job{&k, clock_type::now(), std::move(lock)});
+    return true;
+  }
+
+  /// Records how bridge_scour ended in status.json and moves the folder to its final name.
+  bool finish(const Job& job, const sweep::ChildExit& e) {
+    const Case& k = *job.k;
+    const double runtime = std::chrono::duration<double>(clock_type::now() - job.t0).count();
+    const fs::path part = folders_.partial_dir(k), dir = folders_.final_dir(k);
+    std::string reason;
+    if (e.signal)
+      reason = fmt::format("killed by signal {}", e.signal);
+    else if (e.code != 0)
+      reason = fmt::format("bridge_scour exited with code {}", e.code);
+    else if (!fs::exists(part / "summary.json"))
+      reason = "bridge_scour wrote no summary.json";
+    const bool ok = reason.empty();
+    char host[256] = "";
+    gethostname(host, sizeof host - 1);
+    sph::io::JsonObject st;
+    st.set("program", "scour_sweep")
+        .set("version", sph::io::version())
+        .set("git_hash", sph::io::git_hash())
+        .set("case", k.c.index)
+        .set("opening_height_m", k.c.opening_height)
+        .set("sediment_density_kg_per_m3", k.c.sediment_density)
+        .set("status", ok ? "ok" : "failed")
+        .set("exit_code", e.code)
+        .set("reason", reason)
+        .set("runtime_s", runtime)
+        .set("threads", threads_)
+        .set("host", std::string(host))
+        .set("config_hash", k.config_hash)
+        .set("log", "bridge_scour.log");
+    std::error_code ec;
+    try {
+      st.write((part / "status.json").string());
+      fs::rename(part, dir, ec);
+    } catch (const std::exception& x) {
+      ec = std::make_error_code(std::errc::io_error);
+      reason = x.what();
+    }
+    const std::string log = ((ec ? part : dir) / "bridge_scour.log").string();
+    if (ec) {
+      say("{} FAILED: cannot record it in {}: {}", describe(k), dir.string(), ec.message());
+      return false;
+    }
+    if (ok)
+      say("{} finished in {}", describe(k), sph::format_duration(runtime));
+    else
+      say("{} FAILED ({}) after {}; log: {}", describe(k), reason, sph::format_duration(runtime),
+          log);
+    return ok;
+  }
+
+  const Plan& plan_;
+  const Options& opt_;
+  std::string app_;
+  int threads_;
+  Folders folders_;
+  clock_type::time_point t0_;
+  std::map<pid_t, Job> running_;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Merging: sweep.csv, the table and the plots
+
+/// Reporting-time columns: the keys of max_scour_depth_m_at_time_s over all finished cases,
+/// ordered by time.
+std::vector<std::string> report_times(const std::vector<CaseState>& states) {
+  std::vector<std::string> keys;
+  for (const auto& s : states) {
+    const sweep::Json* at = s.summary ? s.summary->get("max_scour_depth_m_at_time_s") : nullptr;
+    if (!at) continue;
+    for (const auto& [t, v] : at->object)
+      if (std::find(keys.begin(), keys.end(), t) == keys.end()) keys.push_back(t);
+  }
+  std::sort(keys.begin(), keys.end(), [](const std::string& a, const std::string& b) {
+    return std::strtod(a.c_str(), nullptr) < std::strtod(b.c_str(), nullptr);
+  });
+  return keys;
+}
+
+double number_or_nan(const sweep::Json* j) { return j && j->is_number() ? j->number : NAN; }
+
+std::string cell(double v) { return std::isfinite(v) ? fmt::format("{:.6g}", v) : ""; }
+
+/// Writes OUT/sweep.csv and the plots and prints the table. Returns the number of cases that
+/// are not "ok".
+int merge(const Plan& plan, const Options& opt) {
+  Folders f{fs::path(opt.output)};
+  std::vector<CaseState> states;
+  for (const Case& k : plan.cases) states.push_back(case_state(f, k));
+  const std::vector<std::string> times = report_times(states);
+
+  std::string csv = "case,hb_m,rho_s_kg_per_m3";
+  for (const auto& t : times) csv += fmt::format(",max_scour_depth_t{}s_m", t);
+  csv += ",max_scour_depth_final_m,runtime_s,status,exit_code,folder\n";
+  int not_ok = 0;
+  std::vector<std::vector<std::string>> table;
+  for (std::size_t i = 0; i < plan.cases.size(); ++i) {
+    const Case& k = plan.cases[i];
+    const CaseState& s = states[i];
+    if (s.status != "ok") ++not_ok;
+    const sweep::Json* sum = s.status == "ok" ? s.summary.get() : nullptr;
+    const sweep::Json* at = sum ? sum->get("max_scour_depth_m_at_time_s") : nullptr;
+    csv += fmt::format("{},{},{}", k.c.index, k.c.opening_height, k.c.sediment_density);
+    std::vector<std::string> row = {fmt::format("{}", k.c.index),
+                                    fmt::format("{:.3g}", k.c.opening_height),
+                                    fmt::format("{}", k.c.sediment_density)};
+    for (const auto& t : times) {
+      const double v = number_or_nan(at ? at->get(t) : nullptr);
+      csv += "," + cell(v);
+      row.push_back(std::isfinite(v) ? fmt::format("{:.2f}", 100 * v) : "-");
+    }
+    const double fin = number_or_nan(sum ? sum->get("max_scour_depth_final_m") : nullptr);
+    csv += fmt::format(",{},{},{},{},{}\n", cell(fin), cell(s.runtime_s), s.status,
+                       s.exit_code >= 0 ? fmt::format("{}", s.exit_code) : "", k.c.folder);
+    row.push_back(std::isfinite(fin) ? fmt::format("{:.2f}", 100 * fin) : "-");
+    row.push_back(std::isfinite(s.runtime_s) ? sph::format_duration(s.runtime_s) : "-");
+    row.push_back(s.status == "failed" ? fmt::format("failed (exit {}), log {}", s.exit_code,
+                                                     (f.final_dir(k) / "bridge_scour.log").string())
+                                       : s.status);
+    table.push_back(std::move(row));
+  }
+  sph::io::write_text_atomic((f.out / "sweep.csv").string(), csv);
+
+  // sweep.json: what the sweep was, for the record (the cases' own folders hold the rest).
+  sph::io::JsonObject sj;
+  sj.set("program", "scour_sweep")
+      .set("version", sph::io::version())
+      .set("git_hash", sph::io::git_hash())
+      .set("sweep_file", opt.config)
+      .set("scene", plan.scene)
+      .set("cases", static_cast<int>(plan.cases.size()))
+      .set("cases_ok", static_cast<int>(plan.cases.size()) - not_ok);
+  std::string sets = "[";
+  for (std::size_t k = 0; k < plan.sets.size(); ++k)
+    sets += (k ? ", " : "") + sph::io::json_quote(plan.sets[k]);
+  sj.set_raw("set", sets + "]");
+  sj.write((f.out / "sweep.json").string());
+
+  std::vector<std::string> head = {"case", "hb [m]", "rho_s [kg/m^3]"};
+  for (const auto& t : times) head.push_back(fmt::format("t = {} s [cm]", t));
+  head.insert(head.end(), {"final [cm]", "runtime", "status"});
+  std::vector<std::size_t> w(head.size());
+  for (std::size_t c = 0; c < head.size(); ++c) {
+    w[c] = head[c].size();
+    for (const auto& r : table) w[c] = std::max(w[c], r[c].size());
+  }
+  if (!opt.quiet) {
+    fmt::print("scour_sweep: max scour depth, {} of {} cases done ({})\n",
+               plan.cases.size() - static_cast<std::size_t>(not_ok), plan.cases.size(),
+               (f.out / "sweep.csv").string());
+    for (const auto* r : {&head}) {
+      std::string line = " ";
+      for (std::size_t c = 0; c < r->size(); ++c)
+        line += c + 1 < r->size() ? fmt::format(" {:>{}}", (*r)[c], w[c])
+                                  : fmt::format("  {}", (*r)[c]);
+      fmt::print("{}\n", line);
+    }
+    for (const auto& r : table) {
+      std::string line = " ";
+      for (std::size_t c = 0; c < r.size(); ++c)
+        line += c + 1 < r.size() ? fmt::format(" {:>{}}", r[c], w[c]) : fmt::format("  {}", r[c]);
+      fmt::print("{}\n", line);
+    }
+  }
+  const std::string cmd = fmt::format("/usr/bin/python3 {}/scripts/plot_sweep.py '{}' > /dev/null",
+                                      SPH_SOURCE_DIR, f.out.string());
+  if (std::system(cmd.c_str()) != 0)
+    fmt::print(stderr, "scour_sweep: warning: plotting failed ({}); sweep.csv is written\n", cmd);
+  else if (!opt.quiet)
+    fmt::print("  plots: {}, {}\n", (f.out / "scour_vs_hb.png").string(),
+               (f.out / "scour_vs_rho.png").string());
+  std::fflush(stdout);
+  return not_ok;
+}
+
+/// bridge_scour next to this executable (build/bin/), or the one given.
+std::string find_app(const std::string& given) {
+  if (!given.empty()) return fs::absolute(given).string();
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  return ((ec ? fs::path(".") : self.parent_path()) / "bridge_scour").string();
+}
+
+int env_int(const char* name) {
+  const char* v = std::getenv(name);
+  return v ? std::atoi(v) : 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App cli{
+      "libsph: bridge_scour over a grid of opening heights x sediment densities (seed section 5)"};
+  Options opt;
+  cli.add_option("--config,-c", opt.config, "sweep file (configs/scour_sweep.toml)")
+      ->capture_default_str();
+  cli.add_option("--output,-o", opt.output, "sweep folder: one sub-folder per case")
+      ->capture_default_str();
+  cli.add_option("--set", opt.sets,
+                 "scene override for every case, after the sweep file's, e.g. --set time.end=0.5");
+  cli.add_option("--jobs,-j", opt.jobs, "cases at a time (default: cores / threads per case)")
+      ->check(CLI::Range(1, 1024));
+  cli.add_option("--threads-per-case", opt.threads,
+                 "OpenMP threads of each case (default: 1; with --case, SLURM_CPUS_PER_TASK, "
+                 "else OMP_NUM_THREADS, else all cores)")
+      ->check(CLI::Range(1, 1024));
+  auto* list = cli.add_flag("--list", opt.list, "print the cases: K hb rho_s folder, one a line");
+  auto* one = cli.add_option("--case", opt.case_index, "run case K alone (job arrays)")
+                  ->check(CLI::Range(0, 1 << 30));
+  auto* merge_flag =
+      cli.add_flag("--merge", opt.merge, "collect the finished cases: sweep.csv, table, plots");
+  list->excludes(one)->excludes(merge_flag);
+  one->excludes(merge_flag);
+  cli.add_option("--bridge-scour", opt.app,
+                 "the bridge_scour executable (default: the one next to scour_sweep)");
+  cli.add_flag("--quiet,-q", opt.quiet, "no progress lines or table");
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return cli.exit(e) == 0 ? 0 : kExitUsage;
+  }
+
+  Plan plan;
+  try {
+    plan = make_plan(opt);
+    if (opt.case_index >= static_cast<int>(plan.cases.size()))
+      throw sph::ConfigError("--case", "",
+                             fmt::format("case {} does not exist: {} has cases 0 ... {}",
+                                         opt.case_index, opt.config, plan.cases.size() - 1));
+  } catch (const sph::ConfigError& e) {
+    fmt::print(stderr, "scour_sweep: error: {}\n", e.what());
+    return kExitConfig;
+  }
+
+  if (opt.list) {
+    for (const Case& k : plan.cases)
+      fmt::print("{} {} {} {}\n", k.c.index, k.c.opening_height, k.c.sediment_density, k.c.folder);
+    return 0;
+  }
+
+  const std::string app = find_app(opt.app);
+  if (!opt.merge && access(app.c_str(), X_OK) != 0) {
+    fmt::print(stderr,
+               "scour_sweep: error: no bridge_scour executable at {} (build it, or pass "
+               "--bridge-scour PATH)\n",
+               app);
+    return kExitUsage;
+  }
+  std::error_code ec;
+  if (opt.merge) {
+    if (!fs::is_directory(opt.output, ec)) {
+      fmt::print(stderr, "scour_sweep: error: nothing to merge: {} is not a sweep folder\n",
+                 opt.output);
+      return kExitOutput;
+    }
+  } else {
+    fs::create_directories(opt.output, ec);
+    if (ec || !fs::is_directory(opt.output)) {
+      fmt::print(stderr, "scour_sweep: error: cannot create output folder {}: {}\n", opt.output,
+                 ec ? ec.message() : "a file is in the way");
+      return kExitOutput;
+    }
+  }
+
+  try {
+    const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+    if (opt.merge) return merge(plan, opt) == 0 ? 0 : kExitCases;
+    if (opt.case_index >= 0) {
+      int threads = opt.threads;
+      if (threads <= 0) threads = env_int("SLURM_CPUS_PER_TASK");
+      if (threads <= 0) threads = env_int("OMP_NUM_THREADS");
+      if (threads <= 0) threads = cores;
+      Runner runner(plan, opt, app, threads);
+      return runner.run({opt.case_index}, 1) == 0 ? 0 : kExitCases;
+    }
+    // Local mode. The default is one thread per case and as many cases as cores: on this
+    // 2-core machine 2 cases x 1 thread beat 1 case x 2 threads (docs/bridge.md, "Sweeps").
+    int jobs = opt.jobs, threads = opt.threads;
+    if (jobs <= 0 && threads <= 0) threads = 1;
+    if (threads <= 0) threads = std::max(1, cores / jobs);
+    if (jobs <= 0) jobs = std::max(1, cores / threads);
+    if (jobs * threads > cores)
+      fmt::print(stderr,
+                 "scour_sweep: warning: {} cases x {} threads is more than the {} cores: the "
+                 "cases will slow each other down\n",
+                 jobs, threads, cores);
+    if (!opt.quiet)
+      fmt::print("scour_sweep: {} cases ({} opening heights x {} sediment densities) of {} -> {}\n",
+                 plan.cases.size(), plan.sweep.opening_heights.size(),
+                 plan.sweep.sediment_densities.size(), opt.config, opt.output);
+    std::vector<int> all;
+    for (const Case& k : plan.cases) all.push_back(k.c.index);
+    Runner runner(plan, opt, app, threads);
+    const int failed = runner.run(all, jobs);
+    const int not_ok = merge(plan, opt);
+    return failed == 0 && not_ok == 0 ? 0 : kExitCases;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "scour_sweep: error: {}\n", e.what());
+    return kExitOutput;
+  }
+}

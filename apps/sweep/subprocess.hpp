@@ -1,0 +1,91 @@
+#pragma once
+/// Child processes for scour_sweep (POSIX): start a program with its output in a log file and
+/// OMP_NUM_THREADS set, wait for any of them. A child dies with its parent (Linux
+/// PR_SET_PDEATHSIG), so a killed sweep leaves no orphan simulation writing into a case folder.
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#if defined(__linux__)
+#include <sys/prctl.h>
+#endif
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace sweep {
+
+/// How a child ended: `code` is its exit status, or 128 + the signal that killed it.
+struct ChildExit {
+  pid_t pid = -1;
+  int code = 0;
+  int signal = 0;  ///< the signal that killed it, 0 if it exited
+};
+
+/// Starts argv[0] (a path) with argv, stdin from /dev/null, stdout and stderr appended to
+/// `log_path`, OMP_NUM_THREADS = `threads`. Returns the child's pid; throws std::runtime_error if
+/// fork fails. A program that cannot be executed exits 127 with the reason in the log.
+inline pid_t spawn_logged(const std::vector<std::string>& argv, const std::string& log_path,
+                          int threads) {
+  std::vector<char*> args;
+  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  const std::string omp = std::to_string(threads);
+  const pid_t parent = getpid();
+  std::fflush(stdout);
+  std::fflush(stderr);
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
+  if (pid > 0) return pid;
+    // The child: only async-signal-safe calls from here on, then exec.
+#if defined(__linux__)
+  prctl(PR_SET_PDEATHSIG, SIGTERM);
+  if (getppid() != parent) _exit(128 + SIGTERM);  // the parent died before prctl
+#else
+  (void)parent;
+#endif
+  const int in = open("/dev/null", O_RDONLY);
+  const int out = open(log_path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+  if (in < 0 || out < 0) _exit(126);
+  dup2(in, STDIN_FILENO);
+  dup2(out, STDOUT_FILENO);
+  dup2(out, STDERR_FILENO);
+  close(in);
+  close(out);
+  setenv("OMP_NUM_THREADS", omp.c_str(), 1);
+  execv(args[0], args.data());
+  const char* why = std::strerror(errno);
+  const char* msg = "scour_sweep: cannot execute ";
+  (void)!write(STDERR_FILENO, msg, std::strlen(msg));
+  (void)!write(STDERR_FILENO, args[0], std::strlen(args[0]));
+  (void)!write(STDERR_FILENO, ": ", 2);
+  (void)!write(STDERR_FILENO, why, std::strlen(why));
+  (void)!write(STDERR_FILENO, "\n", 1);
+  _exit(127);
+}
+
+/// Waits for any child to end (retrying on EINTR). Returns pid -1 if there is none.
+inline ChildExit wait_any() {
+  int status = 0;
+  pid_t pid;
+  do pid = waitpid(-1, &status, 0);
+  while (pid < 0 && errno == EINTR);
+  ChildExit e;
+  e.pid = pid;
+  if (pid < 0) return e;
+  if (WIFEXITED(status)) {
+    e.code = WEXITSTATUS(status);
+  } else if (WIFSIGNALED(status)) {
+    e.signal = WTERMSIG(status);
+    e.code = 128 + e.signal;
+  }
+  return e;
+}
+
+}  // namespace sweep
