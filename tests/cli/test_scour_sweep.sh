@@ -107,7 +107,8 @@ test -s "$out/case_1_hb0.5_rho1800/status.json" || fail "case 1 did not finish"
 [ ! -e "$out/case_3_hb0.5_rho2000" ] || fail "case 3 finished before the kill"
 [ -d "$out/case_3_hb0.5_rho2000.partial" ] || fail "case 3 had not started: nothing cut short"
 sleep 0.5
-if pgrep -f "$out/case_3_hb0.5_rho2000.partial" > /dev/null; then fail "orphan bridge_scour"; fi
+# The killed sweep's bridge_scour died with it (no process still writes into case 3's folder).
+if grep -lsa "case_3_hb0[.]5_rho2000[.]partial" /proc/[0-9]*/cmdline; then fail "orphan bridge_scour"; fi
 
 # The rerun with a bridge_scour that fails on case 3: the others are skipped, case 3 is reported
 # with exit code and log, the sweep exits 4.
