@@ -537,24 +537,20 @@ int merge(const Plan& plan, const Options& opt) {
     fmt::print("scour_sweep: max scour depth, {} of {} cases done ({})\n",
                plan.cases.size() - static_cast<std::size_t>(not_ok), plan.cases.size(),
                (f.out / "sweep.csv").string());
-    for (const auto* r : {&head}) {
-      std::string line = " ";
-      for (std::size_t c = 0; c < r->size(); ++c)
-        line += c + 1 < r->size() ? fmt::format(" {:>{}}", (*r)[c], w[c])
-                                  : fmt::format("  {}", (*r)[c]);
-      fmt::print("{}\n", line);
-    }
-    for (const auto& r : table) {
-      std::string line = " ";
+    const auto print_row = [&](const std::vector<std::string>& r) {
+      std::string line = " ";  // right-aligned columns, the status (last) left-aligned
       for (std::size_t c = 0; c < r.size(); ++c)
         line += c + 1 < r.size() ? fmt::format(" {:>{}}", r[c], w[c]) : fmt::format("  {}", r[c]);
       fmt::print("{}\n", line);
-    }
+    };
+    print_row(head);
+    for (const auto& r : table) print_row(r);
   }
-  const std::string cmd = fmt::format("/usr/bin/python3 {}/scripts/plot_sweep.py '{}' > /dev/null",
-                                      SPH_SOURCE_DIR, f.out.string());
-  if (std::system(cmd.c_str()) != 0)
-    fmt::print(stderr, "scour_sweep: warning: plotting failed ({}); sweep.csv is written\n", cmd);
+  const std::vector<std::string> plot = {
+      "/usr/bin/python3", std::string(SPH_SOURCE_DIR) + "/scripts/plot_sweep.py", f.out.string()};
+  if (sweep::run_quietly(plot) != 0)
+    fmt::print(stderr, "scour_sweep: warning: plotting failed ({} {} {}); sweep.csv is written\n",
+               plot[0], plot[1], plot[2]);
   else if (!opt.quiet)
     fmt::print("  plots: {}, {}\n", (f.out / "scour_vs_hb.png").string(),
                (f.out / "scour_vs_rho.png").string());

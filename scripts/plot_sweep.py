@@ -41,7 +41,7 @@ def value(row, col):
     return v
 
 
-def plot(rows, cols, x_key, x_label, line_key, line_label, path):
+def plot(rows, cols, x_key, x_label, line_key, line_label, line_unit, path):
     ok = [r for r in rows if r["status"] == "ok"]
     panels = max(1, len(cols))
     fig, axes = plt.subplots(1, panels, figsize=(4.2 * panels, 3.6), squeeze=False, sharey=True)
@@ -56,7 +56,7 @@ def plot(rows, cols, x_key, x_label, line_key, line_label, path):
             pts = [p for p in pts if math.isfinite(p[1])]
             if pts:
                 ax.plot([p[0] for p in pts], [p[1] for p in pts], "o-",
-                        label=f"{line_label} = {lv:g}")
+                        label=f"{line_label} = {lv:g} {line_unit}")
         ax.set_title(label(col))
         ax.set_xlabel(x_label)
         ax.grid(alpha=0.3)
@@ -73,9 +73,9 @@ def main():
         sys.exit(__doc__)
     sweep = sys.argv[1]
     rows, cols = read(os.path.join(sweep, "sweep.csv"))
-    plot(rows, cols, "hb_m", "opening height hb [m]", "rho_s_kg_per_m3", "rho_s [kg/m^3]",
+    plot(rows, cols, "hb_m", "opening height hb [m]", "rho_s_kg_per_m3", "rho_s", "kg/m^3",
          os.path.join(sweep, "scour_vs_hb.png"))
-    plot(rows, cols, "rho_s_kg_per_m3", "sediment density rho_s [kg/m^3]", "hb_m", "hb [m]",
+    plot(rows, cols, "rho_s_kg_per_m3", "sediment density rho_s [kg/m^3]", "hb_m", "hb", "m",
          os.path.join(sweep, "scour_vs_rho.png"))
     print(f"plot_sweep: {sweep}/scour_vs_hb.png, scour_vs_rho.png")
 

@@ -43,7 +43,7 @@ inline pid_t spawn_logged(const std::vector<std::string>& argv, const std::strin
   const pid_t pid = fork();
   if (pid < 0) throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
   if (pid > 0) return pid;
-    // The child: only async-signal-safe calls from here on, then exec.
+    // The child (the parent is single-threaded, so any call is safe here), then exec.
 #if defined(__linux__)
   prctl(PR_SET_PDEATHSIG, SIGTERM);
   if (getppid() != parent) _exit(128 + SIGTERM);  // the parent died before prctl
@@ -68,6 +68,28 @@ inline pid_t spawn_logged(const std::vector<std::string>& argv, const std::strin
   (void)!write(STDERR_FILENO, why, std::strlen(why));
   (void)!write(STDERR_FILENO, "\n", 1);
   _exit(127);
+}
+
+/// Runs argv[0] (a path) with argv, its stdout to /dev/null, and waits for it. Returns its exit
+/// status (128 + signal if killed, 127 if it could not be executed).
+inline int run_quietly(const std::vector<std::string>& argv) {
+  std::vector<char*> args;
+  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  std::fflush(stdout);
+  std::fflush(stderr);
+  const pid_t pid = fork();
+  if (pid < 0) return 127;
+  if (pid == 0) {
+    const int out = open("/dev/null", O_WRONLY);
+    if (out >= 0) dup2(out, STDOUT_FILENO);
+    execv(args[0], args.data());
+    _exit(127);
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) return 127;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
 /// Waits for any child to end (retrying on EINTR). Returns pid -1 if there is none.
