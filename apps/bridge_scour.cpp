@@ -271,6 +271,7 @@ int run(const sph::SceneConfig& cfg, const Options& opt, const K& kernel) {
   const Index lost = n0 - p.size();
   sph::io::JsonObject j;
   j.set("program", "bridge_scour")
+      .set("completed", true)
       .set("version", sph::io::version())
       .set("git_hash", sph::io::git_hash())
       .set("command_line", opt.command_line)
