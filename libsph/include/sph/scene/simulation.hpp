@@ -99,9 +99,7 @@ class Simulation {
     if (apparent)
       timed(times_.rheology, [&] {
         const bool saturated = model_.saturated_sediment();
-        if (saturated)
-          pore_.update(p_, model_, model_.pore_phase,
-                       [&](int k) SPH_INLINE { return model_.is_sediment(k); });
+        if (saturated) pore_.update(p_, model_);
         apparent_viscosity(grid_, p_, W_, model_, saturated ? &pore_ : nullptr);
       });
     if (p_.has_stress()) timed(times_.stress, [&] { viscous_stress(grid_, p_, W_, model_); });

@@ -50,24 +50,21 @@ void apparent_viscosity(const CellGrid<D>& grid, Particles<D>& p, const K& W, co
     Real phi = 1;
     if (r.hbp && r.suspension) phi = phase_fraction(grid, p, W, i, ph);
     const bool suspended = phi < r.suspension_fraction;
-    if (suspended && !stress) {
-      p.eta[i] = r.vand.viscosity((1 - r.porosity) * phi);
-      if (write_peff) p.p_eff[i] = 0;
-      continue;
-    }
-    const Mat<D> gv = velocity_gradient(grid, p, W, i);
-    const Mat<D> e = deviatoric_strain_rate(gv);
     if (suspended) {
       p.eta[i] = r.vand.viscosity((1 - r.porosity) * phi);
       if (write_peff) p.p_eff[i] = 0;
-    } else if (r.hbp) {
+      if (!stress) continue;
+    }
+    const Mat<D> gv = velocity_gradient(grid, p, W, i);
+    const Mat<D> e = deviatoric_strain_rate(gv);
+    if (!suspended && r.hbp) {
       const Real gdot = shear_rate(e, -gv.trace() / 3);
       Real p_eff = p.p[i];
       if (pore && r.drucker_prager) p_eff -= pore->pore_pressure(p.x[i]);
       p_eff = std::max(p_eff, r.p_eff_floor);
       if (write_peff) p.p_eff[i] = p_eff;
       p.eta[i] = r.hb.eta(gdot, r.yield_stress(p_eff));
-    } else {
+    } else if (!suspended) {
       p.eta[i] = model.mu[ph];
     }
     if (stress) p.tau[i] = (2 * p.eta[i]) * e;

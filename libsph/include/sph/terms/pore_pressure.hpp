@@ -33,16 +33,16 @@ class PorePressureColumns {
     p_top_.assign(n, 0);
   }
 
-  /// Bed surface and the water pressure on it, per column, from the current particles.
-  /// `is_sediment(phase)` says which phases form the bed; `water` is the pore-fluid phase.
-  template <class IsSediment>
-  void update(const Particles<D>& p, const Model<D>& model, int water, IsSediment is_sediment) {
+  /// Bed surface and the water pressure on it, per column, from the current particles: the bed
+  /// is the model's sediment phases, the pore fluid its pore_phase.
+  void update(const Particles<D>& p, const Model<D>& model) {
+    const int water = model.pore_phase;
     std::fill(top_.begin(), top_.end(), kNone);
     std::fill(sum_.begin(), sum_.end(), Real(0));
     std::fill(count_.begin(), count_.end(), 0);
     const Index n = p.size();
     for (Index i = 0; i < n; ++i)
-      if (p.is_fluid(i) && is_sediment(p.phase[i])) {
+      if (p.is_fluid(i) && model.is_sediment(p.phase[i])) {
         Real& t = top_[column(p.x[i][0])];
         t = std::max(t, p.x[i][D - 1] + dx_ / 2);
       }
