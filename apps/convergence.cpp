@@ -56,9 +56,11 @@ namespace ec = sph::exit_code;
 constexpr double kBridgeFrontTime = 0.6;  ///< [s] the paper's wave-front comparison time
 constexpr double kCfls[] = {0.1, 0.2, 0.3};
 constexpr const char* kKernels[] = {"cubic_spline", "wendland_c2"};
+constexpr int kCellsPerSupport = 2;  ///< [neighbors] cells of half a support: a 5x5 stencil
+constexpr int kSortInterval = 10;    ///< [neighbors] Morton re-sort every 10 steps
 constexpr const char* kPrecision =
     "float vs double: not offered: libsph computes in double precision only (sph::Real = "
-    "double), so this knob is not measured";
+    "double), so this knob is not measured (docs/performance.md: why float would not pay)";
 
 struct Options {
   std::string case_name, dp_list, output, config, bin_dir;
@@ -280,6 +282,18 @@ std::vector<Run> make_runs(const CaseDef& c, const Options& opt, const std::vect
     r.folder = fmt::format("knob_cfl_{}_dp_{}", shortest(cfl), shortest(kdp));
     add(r, {"numerics.cfl=" + shortest(cfl)});
   }
+  // The neighbour-search knobs of [neighbors]: speed only, the same pairs in another order.
+  const auto neighbors_knob = [&](const char* key, const char* folder, int value, int current) {
+    if (value == current) return;
+    Run r;
+    r.knob = key;
+    r.value = std::to_string(value);
+    r.dp = kdp;
+    r.folder = fmt::format("knob_{}_{}_dp_{}", folder, value, shortest(kdp));
+    add(r, {fmt::format("neighbors.{}={}", key, value)});
+  };
+  neighbors_knob("cells_per_support", "cells", kCellsPerSupport, cfg.neighbors.cells_per_support);
+  neighbors_knob("sort_interval", "sort", kSortInterval, cfg.neighbors.sort_interval);
   return runs;
 }
 
@@ -649,7 +663,7 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   cli.add_option("--set", opt.sets, "override a scene key of every run, e.g. --set time.end=0.3");
   cli.add_flag("--knobs", opt.knobs,
-               "also run the kernel and CFL knobs at the finest dp (or --knob-dp)");
+               "also run the kernel, CFL and [neighbors] knobs at the finest dp (or --knob-dp)");
   cli.add_option("--knob-dp", opt.knob_dp, "spacing of the knob runs [m] (implies --knobs)")
       ->check(CLI::PositiveNumber);
   cli.add_option("--bin-dir", opt.bin_dir,

@@ -6,7 +6,7 @@
 // pressure and apparent viscosity), stress (strain-rate operator only), continuity+momentum (one
 // fused pass), integrate. Timed over --sim-time seconds of flow (0.1 s) or exactly --steps steps.
 //   sph_bench [--dp DX] [--threads N] [--sim-time T | --steps S] [--sediment] [--h-over-dx R]
-//             [--kernel NAME] [--json]
+//             [--kernel NAME] [--cells-per-support K] [--sort-interval S] [--json]
 // particle_steps_per_second counts particles x force evaluations per second: the symplectic
 // scheme evaluates the rates twice per step, and each evaluation counts (docs/performance.md).
 #include <fmt/core.h>
@@ -21,7 +21,8 @@
 
 namespace {
 
-std::string scene_text(double dp, double h_over_dx, const std::string& kernel, bool sediment) {
+std::string scene_text(double dp, double h_over_dx, const std::string& kernel, bool sediment,
+                       int cells_per_support, int sort_interval) {
   // The sand bed: the bridge-scour sand (docs/bridge.md) with a lower viscosity cap, so that the
   // acoustic limit, not the viscous one, sets the step as in the water case.
   const std::string bed = R"(
@@ -59,6 +60,9 @@ kernel = "{}"
 [numerics]
 density_diffusion = "fourtakas"
 delta = 0.1
+[neighbors]
+cells_per_support = {}
+sort_interval = {}
 [phases.water]
 rho0 = 1000.0
 c0 = 45.0
@@ -73,8 +77,8 @@ min = [0.0, 0.0]
 max = [4.0, 3.0]
 open_top = true
 )",
-                     -margin, -margin, 4 + margin, 3 + margin, dp, h_over_dx, kernel, y0,
-                     y0 + 2.0) +
+                     -margin, -margin, 4 + margin, 3 + margin, dp, h_over_dx, kernel,
+                     cells_per_support, sort_interval, y0, y0 + 2.0) +
          (sediment ? bed : "");
 }
 
@@ -83,7 +87,7 @@ open_top = true
 int main(int argc, char** argv) {
   CLI::App app{"libsph benchmark: the water step on a 2D dam break"};
   double dp = 0.01, h_over_dx = 1.3;
-  int threads = 0, steps = 0, warmup = 5;
+  int threads = 0, steps = 0, warmup = 5, cells_per_support = 1, sort_interval = 1;
   double sim_time = 0.1;
   bool sediment = false;
   std::string kernel = "wendland_c2";
@@ -98,12 +102,19 @@ int main(int argc, char** argv) {
   app.add_option("--warmup", warmup, "untimed steps first")->check(CLI::Range(0, 10000));
   app.add_option("--h-over-dx", h_over_dx, "h / dp")->check(CLI::Range(0.9, 3.0));
   app.add_option("--kernel", kernel, "wendland_c2 | cubic_spline");
+  app.add_option("--cells-per-support", cells_per_support,
+                 "[neighbors] cells_per_support: cells of support / K (1: 3x3 stencil, 2: 5x5)")
+      ->check(CLI::Range(1, 3));
+  app.add_option("--sort-interval", sort_interval,
+                 "[neighbors] sort_interval: Morton re-sort every S steps")
+      ->check(CLI::Range(1, 1000));
   app.add_flag("--json", json, "print one JSON object");
   CLI11_PARSE(app, argc, argv);
   if (threads > 0) omp_set_num_threads(threads);
 
-  const auto cfg =
-      sph::parse_scene_config(scene_text(dp, h_over_dx, kernel, sediment), "sph_bench scene");
+  const auto cfg = sph::parse_scene_config(
+      scene_text(dp, h_over_dx, kernel, sediment, cells_per_support, sort_interval),
+      "sph_bench scene");
   return sph::with_kernel<2>(cfg.discretisation.kernel, cfg.h(), [&](const auto& W) {
     using K = std::decay_t<decltype(W)>;
     sph::Simulation<2, K> sim(cfg, W);
@@ -134,6 +145,7 @@ int main(int argc, char** argv) {
           .set("dp_m", dp)
           .set("h_over_dx", h_over_dx);
       o.set("kernel", kernel).set("threads", omp_get_max_threads());
+      o.set("cells_per_support", cells_per_support).set("sort_interval", sort_interval);
       o.set("particles", n).set("steps", static_cast<long>(steps));
       o.set("force_evaluations_per_step", 2).set("simulated_time_s", sim.time() - t_sim0);
       o.set("wall_time_s", wall).set("particle_steps_per_second", pss);
@@ -149,8 +161,11 @@ int main(int argc, char** argv) {
       o.set("ms_per_step_integrate", (after.integrate - before.integrate) * per);
       fmt::print("{}\n", o.str());
     } else {
-      fmt::print("dam break benchmark{}: dp = {} m, h = {} dp, kernel {}, {} threads\n",
-                 sediment ? " over a sand bed" : "", dp, h_over_dx, kernel, omp_get_max_threads());
+      fmt::print(
+          "dam break benchmark{}: dp = {} m, h = {} dp, kernel {}, {} threads, cells of 1/{} "
+          "support, re-sort every {} steps\n",
+          sediment ? " over a sand bed" : "", dp, h_over_dx, kernel, omp_get_max_threads(),
+          cells_per_support, sort_interval);
       fmt::print("  particles               {}\n", n);
       fmt::print("  steps                   {} (2 force evaluations each), {:.4f} s simulated\n",
                  steps, sim.time() - t_sim0);

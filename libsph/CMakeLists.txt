@@ -23,6 +23,10 @@ target_link_libraries(sph
 target_compile_definitions(sph PRIVATE SPH_VERSION="${PROJECT_VERSION}" SPH_GIT_HASH="${SPH_GIT_HASH}")
 # -Wno-restrict: GCC 12 false positive on std::string concatenation (GCC bug 105329).
 target_compile_options(sph PRIVATE -Wall -Wextra $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+# The pair loops are header templates compiled in the user's translation unit. Without errno
+# from sqrt and with no floating-point traps, GCC can if-convert and vectorise them; neither flag
+# changes a computed value (docs/performance.md).
+target_compile_options(sph PUBLIC -fno-math-errno -fno-trapping-math)
 if(SPH_NATIVE)
   target_compile_options(sph PUBLIC -march=native)
 endif()

@@ -188,3 +188,61 @@ TEST_CASE("batched neighbours equal for_each_neighbor, also beyond one batch and
     check_batches_match(g, p, &max_batches);
   }
 }
+
+TEST_CASE("finer cells (a 5x5 or 7x7 stencil) and unsorted storage find the same neighbours",
+          "[grid]") {
+  Particles<2> p;
+  const Vec2 lo(0, 0), hi(1.0, 0.6);
+  random_particles(p, 1500, lo, hi, 42);
+  const Real R = 0.045;
+  const auto expected = brute_force(p, R);
+  int max_batches = 0;
+  for (int k : {2, 3}) {
+    CellGrid<2> g(lo, hi, R, false, k);
+    CHECK(g.cell_size(0) == Approx(R / k));
+    g.update(p);
+    CHECK(g.sorted());
+    CHECK(from_grid(g, p, R) == expected);
+    check_batches_match(g, p, &max_batches);
+  }
+  // Periodic with k = 2.
+  Particles<2> q;
+  random_particles(q, 600, Vec2(0, 0), Vec2(0.5, 0.3), 11);
+  CellGrid<2> gp(Vec2(0, 0), Vec2(0.5, 0.3), 0.06, true, 2);
+  gp.update(q);
+  CHECK(from_grid(gp, q, 0.06, 0.5) == brute_force(q, 0.06, 0.5));
+  CHECK(gp.cell_size(0) >= 0.03);
+
+  // bin() without reorder(): the storage keeps its order and the grid reaches the particles
+  // through its index list; neighbours, and their order by particle id, are those of a sorted
+  // grid after the same move.
+  CellGrid<2> g(lo, hi, R);
+  g.update(p);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<Real> d(-0.02, 0.02);
+  for (auto& x : p.x) x += Vec2(d(rng), d(rng));
+  g.bin(p.x);
+  CHECK_FALSE(g.sorted());
+  const auto moved = brute_force(p, R);
+  CHECK(from_grid(g, p, R) == moved);
+  std::vector<std::vector<std::int32_t>> order_unsorted(1500), order_sorted(1500);
+  NeighborBatch<2> b;
+  for (Index i = 0; i < p.size(); ++i)
+    g.for_each_neighbor_batch(p.x, i, b, [&](const NeighborBatch<2>& nb, int n) {
+      for (int k = 0; k < n; ++k) order_unsorted[p.group[i]].push_back(p.group[nb.j[k]]);
+      // Padding up to the lane width: i itself at x_ij = 0.
+      for (int k = n; k < NeighborBatch<2>::padded(n); ++k) {
+        CHECK(nb.j[k] == i);
+        CHECK(nb.r2[k] == 0);
+        CHECK(nb.dx[0][k] == 0);
+      }
+    });
+  g.reorder(p);
+  CHECK(g.sorted());
+  CHECK(from_grid(g, p, R) == moved);
+  for (Index i = 0; i < p.size(); ++i)
+    g.for_each_neighbor_batch(p.x, i, b, [&](const NeighborBatch<2>& nb, int n) {
+      for (int k = 0; k < n; ++k) order_sorted[p.group[i]].push_back(p.group[nb.j[k]]);
+    });
+  CHECK(order_unsorted == order_sorted);
+}

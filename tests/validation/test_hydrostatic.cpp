@@ -14,7 +14,8 @@ using namespace sph;
 
 namespace {
 
-SceneConfig hydrostatic_scene(const std::string& boundary, const std::string& kernel) {
+SceneConfig hydrostatic_scene(const std::string& boundary, const std::string& kernel,
+                              const std::string& extra = "") {
   return parse_scene_config(fmt::format(R"(
 [domain]
 min = [-0.05, -0.05]
@@ -42,8 +43,9 @@ max = [0.3, 0.4]
 shape = "tank"
 min = [0.0, 0.0]
 max = [0.3, 0.45]
+{}
 )",
-                                        kernel, boundary),
+                                        kernel, boundary, extra),
                             "hydrostatic test scene");
 }
 
@@ -125,4 +127,22 @@ TEST_CASE("hydrostatic tank with dynamic boundary particles holds the water",
   const auto r = settle_tank(cfg, WendlandC2<2>(cfg.h()));
   CHECK(r.mass_exact);
   CHECK(r.crossed == 0);
+}
+
+TEST_CASE("hydrostatic tank: the [neighbors] speed options leave the pressure as it is",
+          "[validation][hydrostatic]") {
+  // Cells of half a support (5x5 stencil) and a re-sort every 10 steps sum the same pairs in
+  // another order: the pressure errors against rho0 g (H - y) agree with the default to round-off
+  // grown over the ~1,700 steps of the settling (1e-6 of the 3% criterion and below).
+  const auto run = [](const std::string& extra) {
+    const auto cfg = hydrostatic_scene("adami", "wendland_c2", extra);
+    return settle_tank(cfg, WendlandC2<2>(cfg.h()));
+  };
+  const auto base = run("");
+  const auto fast = run("[neighbors]\ncells_per_support = 2\nsort_interval = 10");
+  CHECK(fast.mass_exact);
+  CHECK(fast.crossed == 0);
+  CHECK(fast.worst_layer < 0.03);
+  CHECK(std::abs(fast.worst_layer - base.worst_layer) < 1e-8);
+  CHECK(std::abs(fast.rms_particle - base.rms_particle) < 1e-8);
 }

@@ -120,7 +120,7 @@ const std::vector<SchemaTable>& schema() {
       {"",
        "the top level",
        {"title", "domain", "time", "gravity", "discretisation", "numerics", "phases", "blocks",
-        "walls", "gates", "output", "checkpoint", "checks", "diagnostics", "bridge"}},
+        "walls", "gates", "output", "checkpoint", "checks", "diagnostics", "neighbors", "bridge"}},
       {"bridge",
        "[bridge]",
        {"water_phase", "sediment_phase", "reservoir_height", "reservoir_length", "bed_thickness",
@@ -152,6 +152,7 @@ const std::vector<SchemaTable>& schema() {
        {"density_min", "density_max", "dt_min", "wall_tolerance", "outside",
         "max_removed_fraction"}},
       {"diagnostics", "[diagnostics]", {"front", "front_bin"}},
+      {"neighbors", "[neighbors]", {"cells_per_support", "sort_interval"}},
   };
   return tables;
 }
@@ -927,6 +928,14 @@ void read_diagnostics(const Context& ctx, toml::table& root, SceneConfig& cfg) {
   cfg.diagnostics.front_bin = t.real("front_bin", 2.0, closed(1, 10), "dx");
 }
 
+void read_neighbors(const Context& ctx, toml::table& root, SceneConfig& cfg) {
+  Table t(ctx, sub_table(ctx, root, "", "neighbors"), "neighbors", "[neighbors]", "neighbors");
+  cfg.neighbors.cells_per_support = t.integer(
+      "cells_per_support", 1, 1, 3, " (cells of support / k: 1 gives a 3x3 stencil, 2 a 5x5)");
+  cfg.neighbors.sort_interval =
+      t.integer("sort_interval", 1, 1, 1000, " (steps between Morton re-sorts)");
+}
+
 /// No block may overlap a wall rectangle or a tank's wall band.
 void check_block_wall_overlaps(const Context& ctx, toml::table& root, const SceneConfig& cfg) {
   const toml::array& blocks = *root.get("blocks")->as_array();
@@ -1080,6 +1089,7 @@ SceneConfig build(toml::table& root, const std::string& source,
   read_checkpoint(ctx, root, cfg);
   read_checks(ctx, root, cfg);
   read_diagnostics(ctx, root, cfg);
+  read_neighbors(ctx, root, cfg);
   check_block_wall_overlaps(ctx, root, cfg);
 
   cfg.resolved_json.clear();

@@ -2,6 +2,7 @@
 /// Cubic B-spline (M4) kernel of Monaghan & Lattanzio (1985), as written in the seed paper's eq. 3:
 /// W(q) = alpha_d { 2/3 - q^2 + q^3/2 (0 <= q < 1); (2 - q)^3 / 6 (1 <= q < 2); 0 }, q = r / h,
 /// alpha_d = 1/h (1D), 15/(7 pi h^2) (2D), 3/(2 pi h^3) (3D). Support radius 2h.
+#include <algorithm>
 #include <numbers>
 #include <sph/core/types.hpp>
 
@@ -30,26 +31,25 @@ struct CubicSpline {
   }
   Real support() const noexcept { return support_factor * h; }
 
+  // Branch-free: both pieces are evaluated and one is selected, so pair loops that call these
+  // if-convert and vectorise (a branch around a load of alpha or inv_h blocks that).
+
   /// W(r) [1/m^D]
   Real w(Real r) const noexcept {
     const Real q = r * inv_h;
-    if (q < 1) return alpha * (Real(2) / 3 - q * q + Real(0.5) * q * q * q);
-    if (q < 2) {
-      const Real s = 2 - q;
-      return alpha * s * s * s / 6;
-    }
-    return 0;
+    const Real inner = alpha * (Real(2) / 3 - q * q + Real(0.5) * q * q * q);
+    const Real s = std::max(2 - q, Real(0));
+    const Real outer = alpha * s * s * s / 6;
+    return q < 1 ? inner : outer;
   }
   /// F(r) = (dW/dr) / r, so that grad_i W_ij = F(r) x_ij with x_ij = x_i - x_j. Finite at r = 0.
   Real grad_factor(Real r) const noexcept {
     const Real q = r * inv_h;
     const Real a = alpha * inv_h * inv_h;
-    if (q < 1) return a * (Real(-2) + Real(1.5) * q);
-    if (q < 2) {
-      const Real s = 2 - q;
-      return -a * Real(0.5) * s * s / q;
-    }
-    return 0;
+    const Real inner = a * (Real(-2) + Real(1.5) * q);
+    const Real s = std::max(2 - q, Real(0));
+    const Real outer = -a * Real(0.5) * s * s / std::max(q, Real(1));
+    return q < 1 ? inner : outer;
   }
   Vec<D> grad(const Vec<D>& xij, Real r) const noexcept { return grad_factor(r) * xij; }
 };

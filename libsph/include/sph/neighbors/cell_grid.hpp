@@ -1,7 +1,11 @@
 #pragma once
-/// Uniform cell grid with cells at least one kernel support wide. update() bins the particles,
-/// re-orders them (every registered field, through the FieldRegistry) along the Morton curve of
-/// their cells with a stable counting sort, and records each cell's contiguous particle range.
+/// Uniform cell grid with cells of one kernel support (3^D stencil) or of support / k ((2k+1)^D
+/// stencil, fewer candidates per particle). update() bins the particles, re-orders them (every
+/// registered field, through the FieldRegistry) along the Morton curve of their cells with a
+/// stable counting sort, and records each cell's contiguous particle range. bin() alone leaves the
+/// storage order as it is and reaches a cell's particles through the sorted index list: the same
+/// neighbours (within a cell in the storage order of the last sort), so a re-sort every few steps
+/// changes results at round-off level only.
 /// for_each_neighbor is the only way physics sees neighbours. Optional periodicity in x.
 #include <algorithm>
 #include <array>
@@ -11,6 +15,7 @@
 #include <sph/neighbors/morton.hpp>
 #include <sph/particles/particles.hpp>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace sph {
@@ -18,10 +23,15 @@ namespace sph {
 /// The neighbours of one particle, gathered branch-free and compacted: for the k < n filled
 /// entries, j[k] is the neighbour, dx[d][k] the components of x_ij = x_i - x_j and r2[k] =
 /// |x_ij|^2 < support^2. Fixed capacity: a particle with more neighbours is handed over in
-/// several batches, so the pair loops never allocate.
+/// several batches, so the pair loops never allocate. The entries from n up to the next multiple
+/// of `lanes` hold i itself with x_ij = 0 and r2 = 0, so a pair loop may run in blocks of `lanes`
+/// (padded(n) entries) when such a pair adds exactly nothing to its sums.
 template <int D>
 struct NeighborBatch {
   static constexpr int capacity = 128;
+  static constexpr int lanes = 2;
+  static_assert(capacity % lanes == 0);
+  static constexpr int padded(int n) noexcept { return (n + lanes - 1) / lanes * lanes; }
   alignas(64) Real dx[D][capacity];
   alignas(64) Real r2[capacity];
   alignas(64) Index j[capacity];
@@ -30,25 +40,33 @@ struct NeighborBatch {
 template <int D>
 class CellGrid {
  public:
-  /// Cells of one support radius (3^D stencil) cover [lo, hi]; particles outside are binned into
-  /// the edge cells (still correct, slower).
-  CellGrid(const Vec<D>& lo, const Vec<D>& hi, Real support, bool periodic_x = false)
-      : lo_(lo), support_(support), support2_(support * support), periodic_(periodic_x) {
+  /// Cells of support / cells_per_support (a (2 cells_per_support + 1)^D stencil) cover [lo, hi];
+  /// particles outside are binned into the edge cells (still correct, slower).
+  CellGrid(const Vec<D>& lo, const Vec<D>& hi, Real support, bool periodic_x = false,
+           int cells_per_support = 1)
+      : lo_(lo),
+        support_(support),
+        support2_(support * support),
+        periodic_(periodic_x),
+        reach_(cells_per_support) {
     if (!(support > 0)) throw std::invalid_argument("CellGrid: support radius must be > 0");
+    if (cells_per_support < 1 || cells_per_support > 3)
+      throw std::invalid_argument("CellGrid: cells_per_support must be 1, 2 or 3");
+    const Real cell = support / cells_per_support;
     Index total = 1;
     for (int d = 0; d < D; ++d) {
       const Real len = hi[d] - lo[d];
       if (!(len > 0)) throw std::invalid_argument("CellGrid: empty box");
       // A periodic direction must be tiled exactly: cells a little wider than the support.
       const bool wraps = d == 0 && periodic_;
-      n_[d] = std::max(
-          1, static_cast<int>(wraps ? std::floor(len / support) : std::ceil(len / support)));
-      cs_[d] = (d == 0 && periodic_) ? len / n_[d] : support;
+      n_[d] = std::max(1, static_cast<int>(wraps ? std::floor(len / cell) : std::ceil(len / cell)));
+      cs_[d] = (d == 0 && periodic_) ? len / n_[d] : cell;
       inv_cs_[d] = 1 / cs_[d];
       total *= n_[d];
     }
-    if (periodic_ && n_[0] < 3)
-      throw std::invalid_argument("CellGrid: a periodic direction needs at least 3 cells");
+    if (periodic_ && n_[0] < 2 * reach_ + 1)
+      throw std::invalid_argument("CellGrid: a periodic direction needs at least " +
+                                  std::to_string(2 * reach_ + 1) + " cells");
     period_ = hi[0] - lo[0];
     // Rank of every cell along the Morton curve.
     std::vector<std::uint64_t> key(total);
@@ -67,6 +85,9 @@ class CellGrid {
     reorder(p);
   }
 
+  /// Whether the storage order is the cell order of the last bin() (reorder() since).
+  bool sorted() const noexcept { return sorted_; }
+
   /// Bins the positions and computes the Morton order and the cell ranges of the sorted state.
   void bin(const std::vector<Vec<D>>& x) {
     const Index n = static_cast<Index>(x.size());
@@ -84,6 +105,7 @@ class CellGrid {
     order_.resize(n);
     fill_.assign(start_.begin(), start_.end() - 1);
     for (Index i = 0; i < n; ++i) order_[fill_[key_[i]]++] = i;
+    sorted_ = false;
   }
 
   /// Applies the order computed by bin() to every registered field of p.
@@ -94,6 +116,7 @@ class CellGrid {
 #pragma omp parallel for schedule(static)
     for (Index k = 0; k < n; ++k) sorted_cell_[k] = cell_[order_[k]];
     cell_.swap(sorted_cell_);
+    sorted_ = true;
   }
 
   /// Calls f(j, x_ij, r) for every j != i with r = |x_i - x_j| < support (x_ij = x_i - x_j,
@@ -105,7 +128,8 @@ class CellGrid {
       // x_ij inside the loop (that stalls store forwarding on every candidate).
       Vec<D> xs = x[i];
       xs[0] += shift;
-      for (Index j = first; j < end; ++j) {
+      for (Index k = first; k < end; ++k) {
+        const Index j = sorted_ ? k : order_[k];
         const Vec<D> xij = xs - x[j];
         const Real r2 = xij.squaredNorm();
         if (r2 < support2_ && j != i) f(j, xij, std::sqrt(r2));
@@ -122,11 +146,13 @@ class CellGrid {
                                           NeighborBatch<D>& b, F&& f) const {
     static_assert(D == 2, "the batched gather is 2D");
     int n = 0;
-    for_each_stencil_cell(i, [&](Index first, Index end, Real shift) SPH_INLINE {
+    // One candidate loop for the sorted storage (j = k) and one through the index list.
+    const auto gather = [&]<bool Sorted>(Index first, Index end, Real shift) SPH_INLINE {
       const Real x0 = x[i][0] + shift, x1 = x[i][1];
-      for (Index j = first; j < end;) {
-        const Index stop = std::min<Index>(end, j + (NeighborBatch<D>::capacity - n));
-        for (; j < stop; ++j) {
+      for (Index k = first; k < end;) {
+        const Index stop = std::min<Index>(end, k + (NeighborBatch<D>::capacity - n));
+        for (; k < stop; ++k) {
+          const Index j = Sorted ? k : order_[k];
           const Real d0 = x0 - x[j][0], d1 = x1 - x[j][1];
           const Real r2 = d0 * d0 + d1 * d1;
           b.dx[0][n] = d0;
@@ -140,13 +166,28 @@ class CellGrid {
           n = 0;
         }
       }
+    };
+    for_each_stencil_cell(i, [&](Index first, Index end, Real shift) SPH_INLINE {
+      if (sorted_)
+        gather.template operator()<true>(first, end, shift);
+      else
+        gather.template operator()<false>(first, end, shift);
     });
-    if (n > 0) f(b, n);
+    if (n > 0) {
+      for (int k = n; k < NeighborBatch<D>::padded(n); ++k) {
+        b.dx[0][k] = 0;
+        b.dx[1][k] = 0;
+        b.r2[k] = 0;
+        b.j[k] = i;
+      }
+      f(b, n);
+    }
   }
 
   Index cell_count() const noexcept { return static_cast<Index>(rank_.size()); }
   Real cell_size(int d) const noexcept { return cs_[d]; }
   Real support() const noexcept { return support_; }
+  int cells_per_support() const noexcept { return reach_; }
   bool periodic_x() const noexcept { return periodic_; }
   Real period_x() const noexcept { return period_; }
   /// Linear index of the cell particle i was binned into at the last update().
@@ -189,34 +230,48 @@ class CellGrid {
     }
     return true;
   }
-  /// Calls g(first, end, shift) for the particle range of every cell of i's 3^D stencil, in a
-  /// fixed order; shift is the periodic image offset to add to x_i[0].
+  /// Calls g(first, end, shift) for the particle ranges of the cells of i's stencil, in a fixed
+  /// order; shift is the periodic image offset to add to x_i[0]. Ranges of consecutive cells of a
+  /// stencil row that follow each other in the Morton order are handed over as one.
   template <class G>
   SPH_INLINE void for_each_stencil_cell(Index i, G&& g) const {
     const auto c = coords(cell_[i]);
+    Index first = 0, end = 0;  // the range gathered so far
+    Real open_shift = 0;
     const auto visit = [&](int cx, Index rest) SPH_INLINE {
       Real shift = 0;
       if (!wrap(cx, shift)) return;
       const Index r = rank_[cx + rest];
-      g(start_[r], start_[r + 1], shift);
+      const Index a = start_[r], e = start_[r + 1];
+      if (a == e) return;
+      if (a == end && shift == open_shift) {
+        end = e;
+        return;
+      }
+      if (end > first) g(first, end, open_shift);
+      first = a;
+      end = e;
+      open_shift = shift;
     };
+    const int k = reach_;
     if constexpr (D == 2) {
-      for (int dy = -1; dy <= 1; ++dy) {
+      for (int dy = -k; dy <= k; ++dy) {
         const int cy = c[1] + dy;
         if (cy < 0 || cy >= n_[1]) continue;
-        for (int dx = -1; dx <= 1; ++dx) visit(c[0] + dx, n_[0] * cy);
+        for (int dx = -k; dx <= k; ++dx) visit(c[0] + dx, n_[0] * cy);
       }
     } else {
-      for (int dz = -1; dz <= 1; ++dz) {
+      for (int dz = -k; dz <= k; ++dz) {
         const int cz = c[2] + dz;
         if (cz < 0 || cz >= n_[2]) continue;
-        for (int dy = -1; dy <= 1; ++dy) {
+        for (int dy = -k; dy <= k; ++dy) {
           const int cy = c[1] + dy;
           if (cy < 0 || cy >= n_[1]) continue;
-          for (int dx = -1; dx <= 1; ++dx) visit(c[0] + dx, n_[0] * (cy + n_[1] * cz));
+          for (int dx = -k; dx <= k; ++dx) visit(c[0] + dx, n_[0] * (cy + n_[1] * cz));
         }
       }
     }
+    if (end > first) g(first, end, open_shift);
   }
 
   Vec<D> lo_;
@@ -224,6 +279,8 @@ class CellGrid {
   std::array<Real, D> cs_{}, inv_cs_{};
   Real support_, support2_, period_ = 0;
   bool periodic_;
+  int reach_;                 // stencil half-width in cells
+  bool sorted_ = false;       // storage in the order of the last bin()
   std::vector<Index> rank_;   // linear cell -> Morton rank
   std::vector<Index> start_;  // Morton rank -> first particle; size cells + 1
   std::vector<Index> cell_, key_, order_, fill_, sorted_cell_;

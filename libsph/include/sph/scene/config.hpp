@@ -126,6 +126,13 @@ struct ChecksConfig {
   Real max_removed_fraction = 0.01;  ///< [-] of the initial fluid particles, [0, 1]
 };
 
+/// [neighbors]: how the cell grid finds neighbours. Speed only: the neighbour set is exact either
+/// way (docs/performance.md measures both keys).
+struct NeighborsConfig {
+  int cells_per_support = 1;  ///< [-] cells of support / k, a (2k + 1)^2 stencil, in [1, 3]
+  int sort_interval = 1;      ///< [steps] Morton re-sort of the storage every k steps, [1, 1000]
+};
+
 /// [diagnostics]: case-specific measurements written to timeseries.csv.
 struct DiagnosticsConfig {
   bool front = false;    ///< surge front position along +x (column front_x_m)
@@ -172,6 +179,7 @@ struct SceneConfig {
   CheckpointConfig checkpoint;
   ChecksConfig checks;
   DiagnosticsConfig diagnostics;
+  NeighborsConfig neighbors;
   BridgeConfig bridge;
   std::string resolved_json;
   /// resolved_json without the keys a resumed run may change (time.end, time.progress_interval,

@@ -35,7 +35,7 @@ class Simulation {
         W_(kernel),
         grid_(cfg.domain.min, cfg.domain.max,
               kernel.support() * (cfg.discretisation.evolving_h ? Model<D>::h_ratio_max : 1),
-              cfg.domain.periodic_x),
+              cfg.domain.periodic_x, cfg.neighbors.cells_per_support),
         t_(cfg.time.start) {
     static_assert(D == 2, "scenes are 2D");
     if (cfg.discretisation.kernel != K::name || std::abs(kernel.h - cfg.h()) > 1e-12 * cfg.h())
@@ -67,7 +67,8 @@ class Simulation {
   void step(Real t_max) {
     remove_due_gates();
     timed(times_.grid, [&] { grid_.bin(p_.x); });
-    timed(times_.sort, [&] { grid_.reorder(p_); });
+    // Between re-sorts the grid reaches the particles through its index list ([neighbors]).
+    if (steps_ % cfg_.neighbors.sort_interval == 0) timed(times_.sort, [&] { grid_.reorder(p_); });
     compute_rates();
     limit_ = next_time_step(p_, model_, control_);
     const Real dt = std::min(limit_.dt, t_max - t_);
@@ -104,15 +105,22 @@ class Simulation {
       });
     if (p_.has_stress()) timed(times_.stress, [&] { viscous_stress(grid_, p_, W_, model_); });
     timed(times_.rates, [&] {
+      const bool general = pair_pass_is_general(model_, p_.has_stress());
+      const auto rates = [&]<bool Apparent, bool Evolving>() {
+        if (general)
+          continuity_and_momentum<Apparent, Evolving, true>(grid_, p_, W_, model_);
+        else
+          continuity_and_momentum<Apparent, Evolving, false>(grid_, p_, W_, model_);
+      };
       const bool evolving = model_.evolving_h;
       if (apparent && evolving)
-        continuity_and_momentum<true, true>(grid_, p_, W_, model_);
+        rates.template operator()<true, true>();
       else if (apparent)
-        continuity_and_momentum<true, false>(grid_, p_, W_, model_);
+        rates.template operator()<true, false>();
       else if (evolving)
-        continuity_and_momentum<false, true>(grid_, p_, W_, model_);
+        rates.template operator()<false, true>();
       else
-        continuity_and_momentum<false, false>(grid_, p_, W_, model_);
+        rates.template operator()<false, false>();
     });
   }
 

@@ -25,30 +25,62 @@ namespace sph {
 /// ApparentViscosity: read the per-particle viscosity p.eta (scenes with a non-Newtonian phase)
 /// instead of the phase constants; a water-only scene compiles the loop without it.
 /// EvolvingH: pairs use the kernel at h_ij = (h_i + h_j) / 2 from p.h.
+/// General: the strain-rate stress, Monaghan's artificial viscosity and more than max_phase_table
+/// phases are possible (runtime checks in the pair loop); without it (pair_pass_is_general false)
+/// the loop is compiled without them, which lets the compiler vectorise it.
 ///
 /// The neighbours come in compacted batches (CellGrid::for_each_neighbor_batch), and the pair
 /// body has no data-dependent branch: walls, phases and the optional terms enter through
 /// selects and factors that are 0 or 1, so the loop runs at the rate of its arithmetic. The viscous
 /// pair coefficient is pair_viscosity(mu_i, mu_j) (terms/viscous_stress.hpp), from a table for the
 /// phase constants.
-template <bool ApparentViscosity = false, bool EvolvingH = false, int D, class K>
+inline constexpr int max_phase_table = 8;
+
+/// The sum of the lane sums, pairwise in a fixed order.
+template <int L>
+inline SPH_INLINE Real lane_sum(const Real (&s)[L]) noexcept {
+  static_assert(L == 1 || L == 2 || L == 4 || L == 8);
+  if constexpr (L == 1)
+    return s[0];
+  else if constexpr (L == 2)
+    return s[0] + s[1];
+  else if constexpr (L == 4)
+    return (s[0] + s[1]) + (s[2] + s[3]);
+  else
+    return ((s[0] + s[1]) + (s[2] + s[3])) + ((s[4] + s[5]) + (s[6] + s[7]));
+}
+
+/// Whether a scene needs the General pair pass.
+template <int D>
+bool pair_pass_is_general(const Model<D>& model, bool has_stress) noexcept {
+  const bool stress = model.viscosity == ViscosityOperator::strain_rate && has_stress;
+  return stress || model.alpha_av > 0 || static_cast<int>(model.mu.size()) > max_phase_table;
+}
+
+template <bool ApparentViscosity = false, bool EvolvingH = false, bool General = true, int D,
+          class K>
 void continuity_and_momentum(const CellGrid<D>& grid, Particles<D>& p, const K& W,
                              const Model<D>& model) {
   static_assert(D == 2, "the pair pass is 2D");
   const Index n = p.size();
   const Real eta2 = model.eta2();
-  const bool stress = model.viscosity == ViscosityOperator::strain_rate && p.has_stress();
+  const bool stress =
+      General && model.viscosity == ViscosityOperator::strain_rate && p.has_stress();
   const Real morris = model.viscosity == ViscosityOperator::morris && model.viscous() ? 1 : 0;
   const bool dbc = model.boundary == BoundaryMethod::dynamic;
   const Real diffuse = model.diffusion != DensityDiffusion::none && model.delta > 0 ? 1 : 0;
   const Real hydro = model.diffusion == DensityDiffusion::fourtakas ? 1 : 0;
-  const Real alpha = model.alpha_av;
+  const Real alpha = General ? model.alpha_av : 0;
   const Real h = model.h;
   const Real inv_2h = Real(0.5) / h;
   const Real gx = model.gravity[0], gy = model.gravity[1];
   const bool ghost_velocity = p.has_wall_velocity();
   const Vec<D>* const v = p.v.data();
   const Vec<D>* const vw = ghost_velocity ? p.vw.data() : p.v.data();
+  // The velocities as flat arrays (Vec<D> is D contiguous doubles): an index-driven load
+  // v_flat[D j + d] is a gather the vectoriser accepts, v[j][d] is not.
+  const Real* const v_flat = v->data();
+  const Real* const vw_flat = vw->data();
   const Real* const rho = p.rho.data();
   const Real* const pr = p.p.data();
   const Real* const m = p.m.data();
@@ -60,8 +92,8 @@ void continuity_and_momentum(const CellGrid<D>& grid, Particles<D>& p, const K& 
   const Real* const mu = model.mu.data();
   // Pair viscosities of the phase constants, mu_tab[a * nph + b] (scenes have few phases).
   const int nph = static_cast<int>(model.mu.size());
-  constexpr int max_table = 8;
-  const bool table = !ApparentViscosity && nph <= max_table;
+  constexpr int max_table = max_phase_table;
+  const bool table = !ApparentViscosity && (!General || nph <= max_table);
   std::array<Real, max_table * max_table> mu_tab{};
   if (table)
     for (int a = 0; a < nph; ++a)
@@ -84,6 +116,7 @@ void continuity_and_momentum(const CellGrid<D>& grid, Particles<D>& p, const K& 
       const Real mui = ApparentViscosity ? eta[i] : mu[phi];
       const Real hi = EvolvingH ? hs[i] : h;
       const Real av = alpha * h;
+      const int row = phi * nph;    // i's row of the phase table
       Real drho_v = 0, drho_d = 0;  // velocity-divergence and diffusion parts
       Real ax = 0, ay = 0;
       const auto grad_factor = [&](Index j, Real r) SPH_INLINE {
@@ -100,65 +133,77 @@ void continuity_and_momentum(const CellGrid<D>& grid, Particles<D>& p, const K& 
               }
               return;
             }
-            // Accumulate in registers: the captured sums live in memory.
-            Real sv = 0, sd = 0, sx = 0, sy = 0;
-#pragma omp simd reduction(+ : sv, sd, sx, sy)
-            for (int k = 0; k < count; ++k) {
-              const Index j = nb.j[k];
-              const Real r2 = nb.r2[k], r = std::sqrt(r2);
-              const Real dx = nb.dx[0][k], dy = nb.dx[1][k];
-              const Real F = grad_factor(j, r);
-              const Real rhoj = rho[j], rbar = Real(0.5) * (rhoi + rhoj);
-              // One division gives 1 / rho_j, 1 / (r^2 + eta^2) and 1 / rho_ij.
-              const Real den = r2 + eta2, inv = 1 / (rhoj * den * rbar);
-              const Real inv_rhoj = inv * den * rbar, inv_den = inv * rhoj * rbar;
-              const Real inv_rbar = inv * rhoj * den;
-              const Real mj = m[j], Vj = mj * inv_rhoj;
-              const Real vdx = (vix - v[j][0]) * dx + (viy - v[j][1]) * dy;
-              sv += Vj * F * vdx;
-              const bool fluid_j = kind[j] == Kind::fluid;
-              const int phj = phase[j];
-              const Real mrr = mj * inv_rhoi * inv_rhoj;
-              const Real reg = r2 * inv_den;
-              // Pressure: -(p_i + p_j) grad W; Monaghan's artificial viscosity, approaching pairs.
-              Real coef = -(pi + pr[j]);
-              if (alpha > 0) {
-                const Real cbar = Real(0.5) * (eos_i.c0 + eos[phj].c0);
-                coef += av * cbar * std::min(vdx, Real(0)) * inv_den * rhoi * rhoj * inv_rbar;
+            // Sums per lane, in blocks of L over the padded batch (a padding entry is i itself
+            // at x_ij = 0 and adds exactly 0 to every sum): the lane loop vectorises, which an
+            // `omp simd reduction` over this mix of int and double loads does not in GCC 12.
+            constexpr int L = NeighborBatch<D>::lanes;
+            Real sv[L] = {}, sd[L] = {}, sx[L] = {}, sy[L] = {};
+            const int padded = NeighborBatch<D>::padded(count);
+            for (int k0 = 0; k0 < padded; k0 += L)
+#pragma omp simd
+              for (int l = 0; l < L; ++l) {
+                const int k = k0 + l;
+                const Index j = nb.j[k];
+                const Real r2 = nb.r2[k], r = std::sqrt(r2);
+                const Real dx = nb.dx[0][k], dy = nb.dx[1][k];
+                const Real F = grad_factor(j, r);
+                const Real rhoj = rho[j], rbar = Real(0.5) * (rhoi + rhoj);
+                // One division gives 1 / rho_j, 1 / (r^2 + eta^2) and 1 / rho_ij.
+                const Real den = r2 + eta2, inv = 1 / (rhoj * den * rbar);
+                const Real inv_rhoj = inv * den * rbar, inv_den = inv * rhoj * rbar;
+                const Real inv_rbar = inv * rhoj * den;
+                const Real mj = m[j], Vj = mj * inv_rhoj;
+                const Real vjx = v_flat[2 * j], vjy = v_flat[2 * j + 1];
+                const Real vdx = (vix - vjx) * dx + (viy - vjy) * dy;
+                sv[l] += Vj * F * vdx;
+                // Blends by fj in {0, 1} (exact), never conditional loads, which the compiler would
+                // sink into a branch and then not vectorise; a wall neighbour reads the phase
+                // table with i's own phase.
+                const bool fluid_j = kind[j] == Kind::fluid;
+                const Real fj = fluid_j ? Real(1) : Real(0);
+                const int phase_j = phase[j], phj = fluid_j ? phase_j : phi;
+                const Real mrr = mj * inv_rhoi * inv_rhoj;
+                const Real reg = r2 * inv_den;
+                // Pressure: -(p_i + p_j) grad W; Monaghan's artificial viscosity, approaching
+                // pairs.
+                Real coef = -(pi + pr[j]);
+                if (General && alpha > 0) {
+                  const Real cbar = Real(0.5) * (eos_i.c0 + eos[phj].c0);
+                  coef += av * cbar * std::min(vdx, Real(0)) * inv_den * rhoi * rhoj * inv_rbar;
+                }
+                // Viscous stress (strain-rate operator): (tau_i + tau_j) . x_ij.
+                Real tx = 0, ty = 0;
+                if (General && stress) {
+                  const Mat<D> ts = p.tau[i] + p.tau[j];
+                  tx = ts(0, 0) * dx + ts(0, 1) * dy;
+                  ty = ts(1, 0) * dx + ts(1, 1) * dy;
+                }
+                // Morris: mu_ij (x_ij . grad W) / (rho_i rho_j (r^2 + eta^2)) u_ij.
+                Real mu_pair;
+                if (table) {
+                  mu_pair = fj * mu_tab[row + phj] + (1 - fj) * (2 * mui);
+                } else {
+                  const Real muj_fluid = ApparentViscosity ? eta[j] : mu[phj];
+                  mu_pair = pair_viscosity(mui, fj * muj_fluid + (1 - fj) * mui);
+                }
+                const Real vis = morris * mrr * mu_pair * F * reg;
+                const Real ujx = fj * vjx + (1 - fj) * vw_flat[2 * j];
+                const Real ujy = fj * vjy + (1 - fj) * vw_flat[2 * j + 1];
+                // One add per sum and pair: the sums are the loop's only carried dependences.
+                const Real mF = mrr * F;
+                sx[l] += mF * (coef * dx + tx) + vis * (vix - ujx);
+                sy[l] += mF * (coef * dy + ty) + vis * (viy - ujy);
+                // Density diffusion within one fluid phase, less its hydrostatic part (Fourtakas):
+                // rho^H_i - rho^H_j = rho_ij g . x_ij / c^2(rho_ij), c^2 = c0^2 (rho_ij / rho0)^6.
+                const Real s = eos_i.rho0 * inv_rbar, s2 = s * s, inv_s6 = s2 * s2 * s2;
+                const Real drho = rhoi - rhoj - hyd * rbar * (gx * dx + gy * dy) * inv_s6;
+                const Real same = fj * (phase_j == phi ? Real(1) : Real(0));
+                sd[l] += same * Vj * drho * F * reg;
               }
-              // Viscous stress (strain-rate operator): (tau_i + tau_j) . x_ij.
-              Real tx = 0, ty = 0;
-              if (stress) {
-                const Mat<D> ts = p.tau[i] + p.tau[j];
-                tx = ts(0, 0) * dx + ts(0, 1) * dy;
-                ty = ts(1, 0) * dx + ts(1, 1) * dy;
-              }
-              // Morris: mu_ij (x_ij . grad W) / (rho_i rho_j (r^2 + eta^2)) u_ij.
-              Real mu_pair;
-              if (table) {
-                mu_pair = fluid_j ? mu_tab[phi * nph + phj] : 2 * mui;
-              } else {
-                const Real muj = fluid_j ? (ApparentViscosity ? eta[j] : mu[phj]) : mui;
-                mu_pair = pair_viscosity(mui, muj);
-              }
-              const Real vis = morris * mrr * mu_pair * F * reg;
-              const Real ujx = fluid_j ? v[j][0] : vw[j][0];
-              const Real ujy = fluid_j ? v[j][1] : vw[j][1];
-              // One add per sum and pair: the sums are the loop's only carried dependences.
-              const Real mF = mrr * F;
-              sx += mF * (coef * dx + tx) + vis * (vix - ujx);
-              sy += mF * (coef * dy + ty) + vis * (viy - ujy);
-              // Density diffusion within one fluid phase, less its hydrostatic part (Fourtakas):
-              // rho^H_i - rho^H_j = rho_ij g . x_ij / c^2(rho_ij), c^2 = c0^2 (rho_ij / rho0)^6.
-              const Real s = eos_i.rho0 * inv_rbar, s2 = s * s, inv_s6 = s2 * s2 * s2;
-              const Real drho = rhoi - rhoj - hyd * rbar * (gx * dx + gy * dy) * inv_s6;
-              const Real same = (fluid_j && phj == phi) ? Real(1) : Real(0);
-              sd += same * Vj * drho * F * reg;
-            }
-            drho_v += sv;
-            drho_d += dcoef * sd;
-            ax += sx;
-            ay += sy;
+            drho_v += lane_sum(sv);
+            drho_d += dcoef * lane_sum(sd);
+            ax += lane_sum(sx);
+            ay += lane_sum(sy);
           });
       p.drho[i] = rhoi * drho_v + drho_d;
       if (fluid_i) {
