@@ -44,6 +44,9 @@ using sph::Vec2;
 
 /// The paper's reporting times [s] (figures 13-19).
 constexpr Real kReportTimes[] = {1.8, 5.0, 10.0, 15.0, 20.0};
+/// [s] The window of the mean scour before each reporting time: the instantaneous maximum
+/// jumps by centimetres between samples (single bed columns under the surge).
+constexpr Real kMeanWindow = 1.0;
 
 struct Options {
   std::string config = std::string(SPH_SOURCE_DIR) + "/configs/bridge_scour.toml";
@@ -423,22 +426,44 @@ int run(const sph::SceneConfig& cfg, const Options& opt, const K& kernel) {
   }
   reports += "}";
   j.set_raw("max_scour_depth_m_at_time_s", reports);
+  // The mean of the sampled maximum over [t - kMeanWindow, t] (or from t = 0, if shorter).
+  const auto mean_before = [&](Real t) {
+    Real sum = 0;
+    int n = 0;
+    for (const auto& s : history)
+      if (s.t >= t - kMeanWindow - 1e-9 && s.t <= t + 1e-9 && std::isfinite(s.max_scour)) {
+        sum += s.max_scour;
+        ++n;
+      }
+    return n > 0 ? sum / n : Real(NAN);
+  };
+  std::string means = "{";
+  for (std::size_t r = 0; r < paper_reports && report[r] == kReportTimes[r]; ++r) {
+    const Real m = mean_before(report[r]);
+    means += fmt::format("{}\"{}\": {}", r ? ", " : "", report[r],
+                         std::isfinite(m) ? fmt::format("{}", m) : std::string("null"));
+  }
+  means += "}";
+  j.set("mean_scour_window_s", kMeanWindow);
+  j.set_raw("mean_scour_depth_m_before_time_s", means);
   const Sample& last = history.back();
   j.set("max_scour_depth_final_m", last.max_scour).set("x_max_scour_final_m", last.x_max_scour);
+  j.set("mean_scour_depth_final_m", mean_before(last.t));
   j.write(opt.output + "/summary.json");
 
   fmt::print("bridge_scour: {} particles (dx = {} m), {} steps to t = {:.3g} s in {}\n", n0, dx,
              sim.steps(), sim.time(), sph::format_duration(wall));
-  fmt::print("  {:>8}  {:>16}  {:>14}\n", "t [s]", "max scour [cm]", "paper [cm]");
+  fmt::print("  {:>8}  {:>16}  {:>19}  {:>14}\n", "t [s]", "max scour [cm]",
+             fmt::format("{:g} s mean [cm]", kMeanWindow), "paper [cm]");
   const Real paper[] = {0.9, 3.0, 3.8, 3.8, 3.9};
   for (std::size_t r = 0; r < paper_reports; ++r) {
     if (report[r] != kReportTimes[r]) break;
     const Sample* s = at(report[r]);
-    fmt::print("  {:>8.1f}  {:>16.2f}  {:>14.1f}\n", report[r], s ? 100 * s->max_scour : NAN,
-               paper[r]);
+    fmt::print("  {:>8.1f}  {:>16.2f}  {:>19.2f}  {:>14.1f}\n", report[r],
+               s ? 100 * s->max_scour : NAN, 100 * mean_before(report[r]), paper[r]);
   }
-  fmt::print("  {:>8.2f}  {:>16.2f}  {:>14}  (end of run, at x = {:.2f} m)\n", last.t,
-             100 * last.max_scour, "", last.x_max_scour);
+  fmt::print("  {:>8.2f}  {:>16.2f}  {:>19}  {:>14}  (end of run, at x = {:.2f} m)\n", last.t,
+             100 * last.max_scour, "", "", last.x_max_scour);
   fmt::print("  deck drag peak {:.3g} N/m at t = {:.2f} s; lift {:.3g} ... {:.3g} N/m\n", drag_max,
              t_drag, lift_min, lift_max);
   fmt::print("  mass conserved exactly: {}; particles lost: {}\n", mass_exact ? "yes" : "NO", lost);

@@ -466,7 +466,10 @@ int merge(const Plan& plan, const Options& opt) {
 
   std::string csv = "case,hb_m,rho_s_kg_per_m3";
   for (const auto& t : times) csv += fmt::format(",max_scour_depth_t{}s_m", t);
-  csv += ",max_scour_depth_final_m,runtime_s,status,exit_code,folder\n";
+  csv += ",max_scour_depth_final_m,runtime_s,status,exit_code,folder";
+  // The 1 s means before each reporting time, after the columns of earlier versions.
+  for (const auto& t : times) csv += fmt::format(",mean_scour_depth_t{}s_m", t);
+  csv += "\n";
   int not_ok = 0;
   std::vector<std::vector<std::string>> table;
   for (std::size_t i = 0; i < plan.cases.size(); ++i) {
@@ -485,8 +488,11 @@ int merge(const Plan& plan, const Options& opt) {
       row.push_back(std::isfinite(v) ? fmt::format("{:.2f}", 100 * v) : "-");
     }
     const double fin = number_or_nan(sum ? sum->get("max_scour_depth_final_m") : nullptr);
-    csv += fmt::format(",{},{},{},{},{}\n", cell(fin), cell(s.runtime_s), s.status,
+    csv += fmt::format(",{},{},{},{},{}", cell(fin), cell(s.runtime_s), s.status,
                        s.exit_code >= 0 ? fmt::format("{}", s.exit_code) : "", k.c.folder);
+    const sweep::Json* mean = sum ? sum->get("mean_scour_depth_m_before_time_s") : nullptr;
+    for (const auto& t : times) csv += "," + cell(number_or_nan(mean ? mean->get(t) : nullptr));
+    csv += "\n";
     row.push_back(std::isfinite(fin) ? fmt::format("{:.2f}", 100 * fin) : "-");
     row.push_back(std::isfinite(s.runtime_s) ? sph::format_duration(s.runtime_s) : "-");
     row.push_back(s.status == "failed" ? fmt::format("failed (exit {}), log {}", s.exit_code,

@@ -28,6 +28,12 @@ assert abs(s["initial_bed_level_m"]) < 0.08, s  # the bed top lies within a spac
 assert s["deck_drag_peak_N_per_m"] > 100, s  # the wave has hit the deck
 rows = list(csv.DictReader(open(run + "/scour_history.csv")))
 assert len(rows) == 13, len(rows)  # t = 0, 0.05, ..., 0.6 s
+# The 1 s mean before the end: here every sample (the run is shorter than the window); no paper
+# reporting time (1.8 s, ...) is reached, so the per-time means are empty.
+assert s["mean_scour_window_s"] == 1.0, s
+mean = sum(float(r["max_scour_m"]) for r in rows) / len(rows)
+assert abs(s["mean_scour_depth_final_m"] - mean) < 1e-9, (s["mean_scour_depth_final_m"], mean)
+assert s["mean_scour_depth_m_before_time_s"] == {}, s
 assert float(rows[-1]["time_s"]) == 0.6
 masses = {(r["mass_water_kg_per_m"], r["mass_sand_kg_per_m"]) for r in rows}
 assert len(masses) == 1, masses  # exact, sample by sample

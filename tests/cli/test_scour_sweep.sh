@@ -151,7 +151,7 @@ cat > "$work/fake_bridge_scour" <<'EOF'
 while [ $# -gt 0 ]; do [ "$1" = --output ] && out=$2; shift; done
 mkdir -p "$out"
 echo '{"completed": true}' > "$out/run.json"
-echo '{"max_scour_depth_m_at_time_s": {"1.8": 0.01, "5": null, "10": 0.03}, "max_scour_depth_final_m": 0.04}' > "$out/summary.json"
+echo '{"max_scour_depth_m_at_time_s": {"1.8": 0.01, "5": null, "10": 0.03}, "max_scour_depth_final_m": 0.04, "mean_scour_depth_m_before_time_s": {"1.8": 0.008, "5": null, "10": 0.025}}' > "$out/summary.json"
 EOF
 chmod +x "$work/fake_bridge_scour"
 "$app" --config "$work/sweep.toml" --output "$work/fake" --bridge-scour "$work/fake_bridge_scour" -q
@@ -162,8 +162,8 @@ rm "$work/fake/sweep.csv"
 "$app" --config "$work/sweep.toml" --output "$work/fake" --set time.end=0.2 --merge > "$work/merge.log"
 cat "$work/merge.log"
 head -2 "$work/fake/sweep.csv"
-[ "$(head -1 "$work/fake/sweep.csv")" = "case,hb_m,rho_s_kg_per_m3,max_scour_depth_t1.8s_m,max_scour_depth_t5s_m,max_scour_depth_t10s_m,max_scour_depth_final_m,runtime_s,status,exit_code,folder" ] || fail "columns"
-sed -n 2p "$work/fake/sweep.csv" | grep -q "^0,0.3,1800,0.01,,0.03,0.04,[0-9.e-]*,ok,0,case_0_hb0.3_rho1800$" || fail "row"
+[ "$(head -1 "$work/fake/sweep.csv")" = "case,hb_m,rho_s_kg_per_m3,max_scour_depth_t1.8s_m,max_scour_depth_t5s_m,max_scour_depth_t10s_m,max_scour_depth_final_m,runtime_s,status,exit_code,folder,mean_scour_depth_t1.8s_m,mean_scour_depth_t5s_m,mean_scour_depth_t10s_m" ] || fail "columns"
+sed -n 2p "$work/fake/sweep.csv" | grep -q "^0,0.3,1800,0.01,,0.03,0.04,[0-9.e-]*,ok,0,case_0_hb0.3_rho1800,0.008,,0.025$" || fail "row"
 # --merge with the old settings: every case is stale, the merge says so and exits 4.
 expect_rc 4 "$work/merge2.log" "$app" --config "$work/sweep.toml" --output "$work/fake" --merge
 [ "$(grep -c " stale$" "$work/merge2.log")" -eq 4 ] || fail "$(cat "$work/merge2.log")"
