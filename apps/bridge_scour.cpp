@@ -462,8 +462,8 @@ int run(const sph::SceneConfig& cfg, const Options& opt, const K& kernel) {
     fmt::print("  {:>8.1f}  {:>16.2f}  {:>19.2f}  {:>14.1f}\n", report[r],
                s ? 100 * s->max_scour : NAN, 100 * mean_before(report[r]), paper[r]);
   }
-  fmt::print("  {:>8.2f}  {:>16.2f}  {:>19}  {:>14}  (end of run, at x = {:.2f} m)\n", last.t,
-             100 * last.max_scour, "", "", last.x_max_scour);
+  fmt::print("  {:>8.2f}  {:>16.2f}  {:>19.2f}  {:>14}  (end of run, at x = {:.2f} m)\n", last.t,
+             100 * last.max_scour, 100 * mean_before(last.t), "", last.x_max_scour);
   fmt::print("  deck drag peak {:.3g} N/m at t = {:.2f} s; lift {:.3g} ... {:.3g} N/m\n", drag_max,
              t_drag, lift_min, lift_max);
   fmt::print("  mass conserved exactly: {}; particles lost: {}\n", mass_exact ? "yes" : "NO", lost);
