@@ -5,7 +5,9 @@
   SWEEP/scour_vs_rho.png  max scour depth against the sediment density rho_s, one line per hb
 
 One panel per depth column of sweep.csv (each reporting time bridge_scour reached, and the end of
-the run). Cases that are not "ok" are left out; a sweep with none gives plots that say so.
+the run): the maximum at that time (solid) and, where sweep.csv has it, its mean over the second
+before (dashed, same colour; the steadier figure). Cases that are not "ok" are left out; a sweep
+with none gives plots that say so.
 
 usage: plot_sweep.py SWEEP
 """
@@ -50,19 +52,23 @@ def plot(rows, cols, x_key, x_label, line_key, line_label, line_unit, path):
                         transform=axes[0][0].transAxes)
     lines = sorted({float(r[line_key]) for r in ok})
     for ax, col in zip(axes[0], cols):
-        for lv in lines:
-            pts = sorted((float(r[x_key]), 100 * value(r, col)) for r in ok
-                         if float(r[line_key]) == lv)
-            pts = [p for p in pts if math.isfinite(p[1])]
-            if pts:
-                ax.plot([p[0] for p in pts], [p[1] for p in pts], "o-",
-                        label=f"{line_label} = {lv:g} {line_unit}")
+        mean_col = col.replace("max_scour_depth_", "mean_scour_depth_", 1)
+        for k, lv in enumerate(lines):
+            colour = f"C{k % 10}"
+            for c, style, suffix in ((col, "o-", ""), (mean_col, "s--", ", 1 s mean")):
+                pts = sorted((float(r[x_key]), 100 * value(r, c)) for r in ok
+                             if float(r[line_key]) == lv)
+                pts = [p for p in pts if math.isfinite(p[1])]
+                if pts:
+                    ax.plot([p[0] for p in pts], [p[1] for p in pts], style, color=colour,
+                            label=f"{line_label} = {lv:g} {line_unit}{suffix}")
         ax.set_title(label(col))
         ax.set_xlabel(x_label)
         ax.grid(alpha=0.3)
     axes[0][0].set_ylabel("max scour depth [cm]")
-    if ok:
-        axes[0][-1].legend(fontsize=8)
+    if ok:  # the legend where the most series are (a panel with the 1 s means, if any)
+        ax = max(axes[0], key=lambda a: len(a.get_legend_handles_labels()[0]))
+        ax.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
