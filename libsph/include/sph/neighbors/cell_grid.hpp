@@ -29,7 +29,7 @@ namespace sph {
 template <int D>
 struct NeighborBatch {
   static constexpr int capacity = 128;
-  static constexpr int lanes = 2;
+  static constexpr int lanes = 4;
   static_assert(capacity % lanes == 0);
   static constexpr int padded(int n) noexcept { return (n + lanes - 1) / lanes * lanes; }
   alignas(64) Real dx[D][capacity];
