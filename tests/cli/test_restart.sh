@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Restart is bit for bit: a run of M steps and a run of N steps resumed to M steps give the same
 # final checkpoint (byte for byte), the same timeseries.csv, the same snapshots and XDMF index,
-# for a water dam break, a saturated sand bed and Zech's dam break with evolving h and a gate
+# for a water dam break (also with [neighbors] re-sorting every 7 steps on 5x5 cells), a saturated
+# sand bed and Zech's dam break with evolving h and a gate
 # removed after the restart. Both stop with exit code 5 (--max-steps).
 source "$(dirname "$0")/sph_run_test.sh"
 
@@ -35,6 +36,10 @@ case_() {  # name, N, M, scene, --set ...
 
 case_ water 60 120 dam_break.toml --set discretisation.dx=0.02 --set time.output_interval=0.005
 case_ sediment 60 120 bed_at_rest.toml --set time.output_interval=0.005
+# Re-sorting every 7 steps, stopped between two sorts (61 = 7 x 8 + 5): the sort schedule follows
+# the step count and the checkpoint keeps the storage order, so the resume is still exact.
+case_ sort_interval 61 120 dam_break.toml --set discretisation.dx=0.02 \
+  --set time.output_interval=0.005 --set neighbors.sort_interval=7 --set neighbors.cells_per_support=2
 case_ gate_evolving_h 10 60 zech_dambreak.toml --set discretisation.dx=0.02 \
   --set time.start=-0.004 --set discretisation.evolving_h=true --set time.output_interval=0.004
 
