@@ -15,14 +15,6 @@
 
 namespace sph {
 
-/// Kernel-weighted volume fraction of phase `phase` around fluid particle i (Shepard form,
-/// fluid neighbours only, i included): 1 inside a bed, about 0.6 on its surface.
-template <int D, class K>
-Real phase_fraction(const CellGrid<D>& grid, const Particles<D>& p, const K& W, Index i,
-                    int phase) {
-  return velocity_gradient_and_fraction(grid, p, W, i, phase).fraction;
-}
-
 /// `pore`: the column pore-pressure model, updated this evaluation (nullptr in dry scenes).
 template <int D, class K>
 void apparent_viscosity(const CellGrid<D>& grid, Particles<D>& p, const K& W, const Model<D>& model,

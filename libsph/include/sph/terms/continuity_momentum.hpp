@@ -30,24 +30,15 @@ namespace sph {
 /// the loop is compiled without them, which lets the compiler vectorise it.
 ///
 /// The neighbours come in compacted batches (CellGrid::for_each_neighbor_batch), and the pair
-/// body has no data-dependent branch: walls, phases and the optional terms enter through
-/// selects and factors that are 0 or 1, so the loop runs at the rate of its arithmetic. The viscous
+/// body has no data-dependent branch: walls, phases and the optional terms enter through blends
+/// and factors that are 0 or 1, so the loop vectorises (docs/performance.md). The viscous
 /// pair coefficient is pair_viscosity(mu_i, mu_j) (terms/viscous_stress.hpp), from a table for the
 /// phase constants.
 inline constexpr int max_phase_table = 8;
 
-/// The sum of the lane sums, pairwise in a fixed order.
-template <int L>
-inline SPH_INLINE Real lane_sum(const Real (&s)[L]) noexcept {
-  static_assert(L == 1 || L == 2 || L == 4 || L == 8);
-  if constexpr (L == 1)
-    return s[0];
-  else if constexpr (L == 2)
-    return s[0] + s[1];
-  else if constexpr (L == 4)
-    return (s[0] + s[1]) + (s[2] + s[3]);
-  else
-    return ((s[0] + s[1]) + (s[2] + s[3])) + ((s[4] + s[5]) + (s[6] + s[7]));
+/// The sum of the four lane sums, pairwise in a fixed order.
+inline SPH_INLINE Real lane_sum(const Real (&s)[4]) noexcept {
+  return (s[0] + s[1]) + (s[2] + s[3]);
 }
 
 /// Whether a scene needs the General pair pass.
@@ -92,9 +83,8 @@ void continuity_and_momentum(const CellGrid<D>& grid, Particles<D>& p, const K& 
   const Real* const mu = model.mu.data();
   // Pair viscosities of the phase constants, mu_tab[a * nph + b] (scenes have few phases).
   const int nph = static_cast<int>(model.mu.size());
-  constexpr int max_table = max_phase_table;
-  const bool table = !ApparentViscosity && (!General || nph <= max_table);
-  std::array<Real, max_table * max_table> mu_tab{};
+  const bool table = !ApparentViscosity && (!General || nph <= max_phase_table);
+  std::array<Real, max_phase_table * max_phase_table> mu_tab{};
   if (table)
     for (int a = 0; a < nph; ++a)
       for (int c = 0; c < nph; ++c) mu_tab[a * nph + c] = pair_viscosity(mu[a], mu[c]);
@@ -137,6 +127,7 @@ void continuity_and_momentum(const CellGrid<D>& grid, Particles<D>& p, const K& 
             // at x_ij = 0 and adds exactly 0 to every sum): the lane loop vectorises, which an
             // `omp simd reduction` over this mix of int and double loads does not in GCC 12.
             constexpr int L = NeighborBatch<D>::lanes;
+            static_assert(L == 4, "lane_sum adds four lanes");
             Real sv[L] = {}, sd[L] = {}, sx[L] = {}, sy[L] = {};
             const int padded = NeighborBatch<D>::padded(count);
             for (int k0 = 0; k0 < padded; k0 += L)
@@ -189,7 +180,7 @@ void continuity_and_momentum(const CellGrid<D>& grid, Particles<D>& p, const K& 
                 const Real vis = morris * mrr * mu_pair * F * reg;
                 const Real ujx = fj * vjx + (1 - fj) * vw_flat[2 * j];
                 const Real ujy = fj * vjy + (1 - fj) * vw_flat[2 * j + 1];
-                // One add per sum and pair: the sums are the loop's only carried dependences.
+                // One add per lane sum and pair: the loop's only carried dependences.
                 const Real mF = mrr * F;
                 sx[l] += mF * (coef * dx + tx) + vis * (vix - ujx);
                 sy[l] += mF * (coef * dy + ty) + vis * (viy - ujy);
