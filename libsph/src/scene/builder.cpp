@@ -1,4 +1,5 @@
 // Scene filling: particles on a dx lattice from the validated SceneConfig.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sph/scene/builder.hpp>
@@ -25,6 +26,27 @@ int tank_layers(const SceneConfig& cfg, const WallConfig& w) {
   if (w.layers > 0) return w.layers;
   return static_cast<int>(std::ceil(2 * cfg.h() / cfg.discretisation.dx - 1e-9));
 }
+
+namespace {
+
+/// Per phase, 1 if viscous_integration = "implicit" treats it: every hbp phase (its cap sets the
+/// explicit step), and a Newtonian phase whose explicit viscous step C_v h^2 / nu is below the
+/// acoustic one C_cfl h / c0 of the fastest phase (docs/theory.md section 13).
+std::vector<Real> implicit_phases(const SceneConfig& cfg, const Model<2>& m) {
+  std::vector<Real> f(cfg.phases.size(), 0);
+  if (cfg.numerics.viscous_integration != "implicit") return f;
+  Real c0 = 0;
+  for (const auto& e : m.eos) c0 = std::max(c0, e.c0);
+  const Real dt_cfl = cfg.numerics.cfl * m.h / c0;
+  for (std::size_t k = 0; k < cfg.phases.size(); ++k) {
+    const Real nu = m.mu[k] / m.eos[k].rho0;
+    const bool stiff = nu > 0 && cfg.numerics.viscous_factor * m.h * m.h / nu < dt_cfl;
+    f[k] = m.rheology[k].hbp || stiff ? 1 : 0;
+  }
+  return f;
+}
+
+}  // namespace
 
 Model<2> make_model(const SceneConfig& cfg) {
   Model<2> m;
@@ -68,6 +90,7 @@ Model<2> make_model(const SceneConfig& cfg) {
   m.viscosity = cfg.numerics.viscosity_operator == "morris" ? ViscosityOperator::morris
                                                             : ViscosityOperator::strain_rate;
   m.boundary = cfg.numerics.boundary == "dynamic" ? BoundaryMethod::dynamic : BoundaryMethod::adami;
+  m.implicit_viscous = implicit_phases(cfg, m);
   return m;
 }
 

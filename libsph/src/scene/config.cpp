@@ -135,7 +135,9 @@ const std::vector<SchemaTable>& schema() {
       {"numerics",
        "[numerics]",
        {"integrator", "time_step", "dt", "cfl", "force_factor", "viscous_factor",
-        "density_diffusion", "delta", "artificial_viscosity", "viscosity_operator", "boundary"}},
+        "density_diffusion", "delta", "artificial_viscosity", "viscosity_operator", "boundary",
+        "viscous_integration", "viscous_tolerance", "viscous_max_iterations",
+        "viscous_picard_updates"}},
       {"phases",
        "[phases.NAME]",
        {"rho0", "c0", "dynamic_viscosity", "rheology", "power_index", "papanastasiou_m",
@@ -633,6 +635,15 @@ void read_numerics(const Context& ctx, toml::table& root, SceneConfig& cfg) {
   c.artificial_viscosity = t.real("artificial_viscosity", 0.0, closed(0, 10), "");
   c.viscosity_operator = t.choice("viscosity_operator", {"morris", "strain_rate"});
   c.boundary = t.choice("boundary", {"adami", "dynamic"});
+  c.viscous_integration = t.choice("viscous_integration", {"explicit", "implicit"});
+  if (c.viscous_integration == "implicit" && c.viscosity_operator != "morris")
+    t.fail("viscous_integration",
+           "numerics.viscous_integration = \"implicit\" needs numerics.viscosity_operator = "
+           "\"morris\" (the implicit solve is the Morris operator), got \"" +
+               c.viscosity_operator + "\"");
+  c.viscous_tolerance = t.real("viscous_tolerance", 1e-6, Range{Bound{0, false, {}}, Bound{0.1, true, {}}}, "");
+  c.viscous_max_iterations = t.integer("viscous_max_iterations", 500, 1, 100000, "");
+  c.viscous_picard_updates = t.integer("viscous_picard_updates", 0, 0, 5, "");
 }
 
 void read_phases(const Context& ctx, toml::table& root, SceneConfig& cfg) {

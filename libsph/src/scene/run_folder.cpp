@@ -41,6 +41,9 @@ RunFolder::RunFolder(const SceneConfig& cfg, const std::string& dir,
         "potential_energy_J_per_m", "max_speed_m_per_s", "rho_min_kg_per_m3", "rho_max_kg_per_m3"})
     cols.push_back(c);
   if (cfg.diagnostics.front) cols.push_back("front_x_m");
+  if (cfg.numerics.viscous_integration == "implicit")
+    for (const char* c : {"viscous_iterations", "viscous_residual", "viscous_unknowns"})
+      cols.push_back(c);
   if (cfg.checks.outside == "remove") {
     for (const char* side : {"x_min", "x_max", "y_min", "y_max"})
       cols.push_back(std::string("removed_through_") + side);
@@ -107,6 +110,11 @@ void RunFolder::row(const StepState& s, const Particles<2>& p) {
     const Real bin = cfg_.diagnostics.front_bin * cfg_.discretisation.dx;
     cells.push_back(fmt::format("{:.6g}", front_position(p, start, bin)));
   }
+  if (cfg_.numerics.viscous_integration == "implicit") {
+    cells.push_back(fmt::format("{}", s.viscous.iterations));
+    cells.push_back(fmt::format("{:.3e}", s.viscous.residual));
+    cells.push_back(fmt::format("{}", s.viscous.unknowns));
+  }
   if (cfg_.checks.outside == "remove") {
     for (long c : removals_.by_side) cells.push_back(fmt::format("{}", c));
     for (Real m : removals_.mass) cells.push_back(fmt::format("{:.17g}", m));
@@ -150,6 +158,13 @@ void RunFolder::finish(const StepState& s, const Particles<2>& p,
                        const std::function<void(io::JsonObject&)>& add) {
   if (last_snapshot_time_ != s.time) snapshot(s, p);  // the final state is always on disk
   run_.set("completed", true);
+  if (cfg_.numerics.viscous_integration == "implicit") {
+    const ViscousTotals& v = s.viscous_totals;
+    run_.set("viscous_solves", v.solves).set("viscous_iterations", v.iterations);
+    run_.set("viscous_iterations_max", static_cast<long>(v.max_iterations));
+    run_.set("viscous_iterations_per_step",
+             v.solves > 0 ? static_cast<double>(v.iterations) / static_cast<double>(v.solves) : 0.0);
+  }
   if (add) add(run_);
   run_.write((fs::path(dir_) / "run.json").string());
 }

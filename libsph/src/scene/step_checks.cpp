@@ -80,6 +80,15 @@ void StepChecks::after_step(Particles<2>& p, const Model<2>& model, const StepSt
                      "rho0 ({} kg/m^3)",
                      describe(p, h.density), c.density_min, c.density_max,
                      model.eos[p.phase[h.density]].rho0));
+  if (!s.viscous.converged)
+    fail(p, s, folder,
+         fmt::format("the implicit viscous solve did not converge: relative residual {:.3g} after "
+                     "{} iterations (numerics.viscous_tolerance = {}, "
+                     "numerics.viscous_max_iterations = {}) over {} particles; the largest "
+                     "residual at {}",
+                     s.viscous.residual, s.viscous.iterations, cfg_.numerics.viscous_tolerance,
+                     cfg_.numerics.viscous_max_iterations, s.viscous.unknowns,
+                     s.viscous.worst >= 0 ? describe(p, s.viscous.worst) : std::string("?")));
   const bool remove = c.outside == "remove";
   if (h.outside >= 0 && !remove)
     fail(p, s, folder,

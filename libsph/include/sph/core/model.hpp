@@ -7,6 +7,8 @@
 #include <sph/rheology/drucker_prager.hpp>
 #include <sph/rheology/herschel_bulkley_papanastasiou.hpp>
 #include <sph/rheology/vand_suspension.hpp>
+#include <algorithm>
+#include <limits>
 #include <vector>
 
 namespace sph {
@@ -67,6 +69,9 @@ struct Model {
   BoundaryMethod boundary = BoundaryMethod::adami;
   int pore_phase = -1;      ///< the Newtonian phase filling the pores of sediment beds; -1: dry
   bool evolving_h = false;  ///< per-particle h_i = h (rho0 / rho_i)^(1/D), see smoothing_length
+  /// Per phase: 1 if its viscous term is integrated implicitly (terms/implicit_viscosity.hpp), 0
+  /// if explicitly. Sized with the phases; all 0 in explicit scenes.
+  std::vector<Real> implicit_viscous;
   static constexpr Real h_ratio_max = 1.1;  ///< evolving h is clamped to [h / 1.1, 1.1 h]
 
   /// True if phase k is a sediment (Drucker-Prager) phase.
@@ -91,6 +96,15 @@ struct Model {
       if (r.hbp) return true;
     return false;
   }
+  /// True if any phase is integrated with the implicit viscous solve.
+  bool implicit() const noexcept {
+    for (Real f : implicit_viscous)
+      if (f > 0) return true;
+    return false;
+  }
+  bool is_implicit(int k) const noexcept {
+    return k < static_cast<int>(implicit_viscous.size()) && implicit_viscous[k] > 0;
+  }
   /// Largest kinematic viscosity any particle can have [m^2/s], for the viscous time step.
   Real max_kinematic_viscosity() const noexcept {
     Real nu = 0;
@@ -99,6 +113,23 @@ struct Model {
       nu = std::max(nu, eta / eos[k].rho0);
     }
     return nu;
+  }
+  /// The kinematic viscosity that sets the explicit viscous step [m^2/s]: the largest of the
+  /// explicitly integrated phases. A pair of an implicit and an explicit particle stays explicit;
+  /// its pair viscosity 4 eta_i mu_j / (eta_i + mu_j) is below 4 mu_j, twice a pair of the
+  /// explicit phase, on the implicit particle's density: 2 mu_j / rho0_i bounds it.
+  Real explicit_kinematic_viscosity() const noexcept {
+    if (!implicit()) return max_kinematic_viscosity();
+    Real nu = 0, mu_explicit = 0, rho_implicit = std::numeric_limits<Real>::infinity();
+    for (std::size_t k = 0; k < mu.size(); ++k) {
+      if (is_implicit(static_cast<int>(k))) {
+        rho_implicit = std::min(rho_implicit, eos[k].rho0);
+        continue;
+      }
+      nu = std::max(nu, mu[k] / eos[k].rho0);
+      mu_explicit = std::max(mu_explicit, mu[k]);
+    }
+    return std::max(nu, 2 * mu_explicit / rho_implicit);
   }
 };
 

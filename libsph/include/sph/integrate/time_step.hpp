@@ -2,7 +2,9 @@
 /// Adaptive time step: the smallest of the acoustic CFL, force and viscous limits
 /// (Monaghan 1992; Morris et al. 1997), and which one it was.
 ///   dt_cfl = C_cfl h / (c_max + |v|_max),  dt_f = C_f sqrt(h / |a|_max),  dt_v = C_v h^2 / nu_max
-/// with nu_max the largest kinematic viscosity of any phase (HBP phases: their cap eta_max / rho0).
+/// with nu_max the largest kinematic viscosity of any explicitly integrated phase (HBP phases: their
+/// cap eta_max / rho0); the implicitly integrated phases (terms/implicit_viscosity.hpp) do not
+/// limit it.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -39,7 +41,7 @@ StepLimit next_time_step(const Particles<D>& p, const Model<D>& model, const Tim
     cmax = std::max(cmax, e.c0 * s * s * s);  // c = c0 (rho/rho0)^3 for gamma = 7
   }
   const Real inf = std::numeric_limits<Real>::infinity();
-  const Real nu = model.max_kinematic_viscosity();
+  const Real nu = model.explicit_kinematic_viscosity();  // implicit phases do not limit dt
   StepLimit s{c.cfl * model.h / (cmax + std::sqrt(v2)), DtLimit::cfl};
   const Real dtf = a2 > 0 ? c.force * std::sqrt(model.h / std::sqrt(a2)) : inf;
   if (dtf < s.dt) s = {dtf, DtLimit::force};

@@ -38,6 +38,9 @@ class Particles {
       wall_normal;               ///< unit normal of the wall surface, into the fluid (dummy walls)
   std::vector<Real> wall_depth;  ///< distance of a wall particle behind the wall surface [m]
   std::vector<Vec<D>> x_ref;     ///< position at the start of the run [m] (wall-motion check)
+  /// Viscous acceleration of the last implicit viscous solve [m/s^2] (implicit viscosity): the
+  /// predictor's viscous term and the solver's warm start, so it is state (persistent).
+  std::vector<Vec<D>> a_visc;
 
   Particles() {
     reg_.add("x", x, FieldRole::persistent, true);
@@ -102,6 +105,14 @@ class Particles {
     xref_on_ = true;
   }
   bool has_reference_position() const noexcept { return xref_on_; }
+  /// Implicit viscosity: the viscous acceleration of the last solve, zero at the start.
+  void enable_implicit_viscosity() {
+    if (avisc_on_) return;
+    reg_.add("a_visc", a_visc, FieldRole::persistent, false);
+    a_visc.resize(size(), Vec<D>::Zero());
+    avisc_on_ = true;
+  }
+  bool has_implicit_viscosity() const noexcept { return avisc_on_; }
 
   Index size() const noexcept { return static_cast<Index>(x.size()); }
   bool is_fluid(Index i) const noexcept { return kind[i] == Kind::fluid; }
@@ -122,6 +133,7 @@ class Particles {
       wall_depth.push_back(0);
     }
     if (xref_on_) x_ref.push_back(xi);
+    if (avisc_on_) a_visc.push_back(Vec<D>::Zero());
     resize_scratch();
   }
 
@@ -169,7 +181,7 @@ class Particles {
   }
   FieldRegistry reg_;
   bool tau_on_ = false, vw_on_ = false, eta_on_ = false, peff_on_ = false, h_on_ = false,
-       xref_on_ = false;
+       xref_on_ = false, avisc_on_ = false;
 };
 
 }  // namespace sph

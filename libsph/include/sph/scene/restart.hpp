@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstring>
 #include <sph/integrate/time_step.hpp>
+#include <sph/integrate/viscous_solve_stats.hpp>
 #include <sph/io/checkpoint.hpp>
 #include <stdexcept>
 #include <string>
@@ -24,6 +25,10 @@ void save_simulation(io::CheckpointData& d, const Sim& sim) {
   d.put("clock.limit", static_cast<std::int32_t>(sim.last_limit()));
   const auto& gates = sim.gates_removed();
   d.put_vector("clock.gates_removed", std::vector<std::uint8_t>(gates.begin(), gates.end()));
+  const ViscousTotals& v = sim.viscous_totals();
+  d.put("viscous.solves", v.solves);
+  d.put("viscous.iterations", v.iterations);
+  d.put("viscous.max_iterations", v.max_iterations);
   const auto& p = sim.particles();
   d.put("particles.count", p.size());
   p.registry().for_each_bytes([&](const std::string& name, const void* data, std::size_t bytes) {
@@ -56,6 +61,13 @@ void restore_simulation(const io::CheckpointData& d, Sim& sim) {
                                std::to_string(bytes) + " for " + std::to_string(n) + " particles");
     if (bytes) std::memcpy(data, b.data(), bytes);
   });
+  if (d.has("viscous.solves")) {
+    ViscousTotals v;
+    v.solves = d.get<long>("viscous.solves");
+    v.iterations = d.get<long>("viscous.iterations");
+    v.max_iterations = d.get<int>("viscous.max_iterations");
+    sim.restore_viscous_totals(v);
+  }
   const auto gates = d.get_vector<std::uint8_t>("clock.gates_removed");
   sim.restore_clock(
       d.get<Real>("clock.time"), d.get<Real>("clock.dt"), d.get<long>("clock.steps"),

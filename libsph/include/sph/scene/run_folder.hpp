@@ -8,6 +8,7 @@
 #include <limits>
 #include <memory>
 #include <sph/core/model.hpp>
+#include <sph/integrate/viscous_solve_stats.hpp>
 #include <sph/io/text_output.hpp>
 #include <sph/particles/particles.hpp>
 #include <sph/scene/config.hpp>
@@ -22,17 +23,21 @@ class XdmfSeries;
 }  // namespace io
 
 /// Where a run is: simulated time [s], steps taken, the last step [s] and what limited it.
+/// With implicit viscosity, the last step's solve and the run's totals.
 struct StepState {
   Real time = 0;
   long step = 0;
   Real dt = 0;
   DtLimit limit = DtLimit::cfl;
+  ViscousSolveStats viscous;
+  ViscousTotals viscous_totals;
 };
 
 /// The StepState of any Simulation.
 template <class Sim>
 StepState step_state(const Sim& sim) {
-  return {sim.time(), sim.steps(), sim.last_dt(), sim.last_limit()};
+  return {sim.time(),       sim.steps(),          sim.last_dt(),
+          sim.last_limit(), sim.viscous_solve(), sim.viscous_totals()};
 }
 
 /// Fluid particles removed from a run ([checks] outside = "remove"), by the side of the domain

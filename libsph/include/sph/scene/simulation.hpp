@@ -11,6 +11,7 @@
 #include <sph/terms/apparent_viscosity.hpp>
 #include <sph/terms/continuity_momentum.hpp>
 #include <sph/terms/equation_of_state.hpp>
+#include <sph/terms/implicit_viscosity.hpp>
 #include <sph/terms/viscous_stress.hpp>
 #include <stdexcept>
 #include <string>
@@ -20,9 +21,10 @@ namespace sph {
 
 /// Wall-clock seconds spent in each pass, accumulated over the run.
 struct PassTimes {
-  double grid = 0, sort = 0, boundary = 0, rheology = 0, stress = 0, rates = 0, integrate = 0;
+  double grid = 0, sort = 0, boundary = 0, rheology = 0, stress = 0, rates = 0, integrate = 0,
+         viscous_solve = 0;
   double total() const noexcept {
-    return grid + sort + boundary + rheology + stress + rates + integrate;
+    return grid + sort + boundary + rheology + stress + rates + integrate + viscous_solve;
   }
 };
 
@@ -51,12 +53,16 @@ class Simulation {
       pore_ = PorePressureColumns<D>(cfg.domain.min[0], cfg.domain.max[0], model_.dx, model_.h);
     if (model_.boundary == BoundaryMethod::adami) p_.enable_wall_velocity();
     if (model_.evolving_h) p_.enable_smoothing_length();
+    if (model_.implicit()) p_.enable_implicit_viscosity();
     fill_particles(cfg, model_, p_);
     control_.fixed = cfg.numerics.time_step == "fixed";
     control_.dt_fixed = cfg.numerics.dt;
     control_.cfl = cfg.numerics.cfl;
     control_.force = cfg.numerics.force_factor;
     control_.viscous = cfg.numerics.viscous_factor;
+    implicit_control_.tolerance = cfg.numerics.viscous_tolerance;
+    implicit_control_.max_iterations = cfg.numerics.viscous_max_iterations;
+    implicit_control_.picard_updates = cfg.numerics.viscous_picard_updates;
     gate_removed_.assign(cfg.gates.size(), false);
     remove_due_gates();
     grid_.update(p_);
@@ -70,6 +76,8 @@ class Simulation {
     // Between re-sorts the grid reaches the particles through its index list ([neighbors]).
     if (steps_ % cfg_.neighbors.sort_interval == 0) timed(times_.sort, [&] { grid_.reorder(p_); });
     compute_rates();
+    const bool implicit = model_.implicit();
+    if (implicit) add_lagged_viscous_acceleration();
     limit_ = next_time_step(p_, model_, control_);
     const Real dt = std::min(limit_.dt, t_max - t_);
     const bool wall_rho = model_.boundary == BoundaryMethod::dynamic;
@@ -79,10 +87,19 @@ class Simulation {
       wrap();
     });
     compute_rates();
-    timed(times_.integrate, [&] {
-      correct(p_, dt, wall_rho);
-      wrap();
-    });
+    if (implicit) {
+      timed(times_.viscous_solve, [&] { solve_viscous(dt); });
+      timed(times_.integrate, [&] {
+        correct(p_, dt, wall_rho,
+                [this](Index i) SPH_INLINE { return implicitly_viscous(p_, model_, i); });
+        wrap();
+      });
+    } else {
+      timed(times_.integrate, [&] {
+        correct(p_, dt, wall_rho);
+        wrap();
+      });
+    }
     t_ += dt;
     dt_ = dt;
     ++steps_;
@@ -123,6 +140,12 @@ class Simulation {
         rates.template operator()<false, false>();
     });
   }
+
+  /// The implicit viscous solve of the last step (scenes with an implicit phase).
+  const ViscousSolveStats& viscous_solve() const noexcept { return last_solve_; }
+  /// The implicit viscous solves of the run so far (restart state).
+  const ViscousTotals& viscous_totals() const noexcept { return totals_; }
+  void restore_viscous_totals(const ViscousTotals& t) noexcept { totals_ = t; }
 
   Particles<D>& particles() noexcept { return p_; }
   const Particles<D>& particles() const noexcept { return p_; }
@@ -173,6 +196,29 @@ class Simulation {
       gate_removed_[k] = true;
     }
   }
+  /// The predictor's viscous term of the implicit particles: the viscous acceleration of the
+  /// last solve (zero at the start), so that v* = v + dt/2 (a(n) + a_visc).
+  void add_lagged_viscous_acceleration() {
+    const Index n = p_.size();
+#pragma omp parallel for schedule(static)
+    for (Index i = 0; i < n; ++i)
+      if (implicitly_viscous(p_, model_, i)) p_.a[i] += p_.a_visc[i];
+  }
+  /// The backward-Euler viscous solve of the corrector, with `picard_updates` re-evaluations of
+  /// the apparent viscosity at the solved velocity.
+  void solve_viscous(Real dt) {
+    last_solve_ = implicit_.solve(grid_, p_, W_, model_, dt, implicit_control_);
+    for (int k = 0; k < implicit_control_.picard_updates && p_.has_apparent_viscosity(); ++k) {
+      timed(times_.rheology, [&] {
+        apparent_viscosity(grid_, p_, W_, model_,
+                           model_.saturated_sediment() ? &pore_ : nullptr);
+      });
+      const int before = last_solve_.iterations;
+      last_solve_ = implicit_.solve(grid_, p_, W_, model_, dt, implicit_control_);
+      last_solve_.iterations += before;
+    }
+    totals_.add(last_solve_);
+  }
   template <class F>
   void timed(double& acc, F&& f) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -192,6 +238,10 @@ class Simulation {
   long steps_ = 0;
   std::vector<bool> gate_removed_;
   PassTimes times_;
+  ImplicitViscosity<D> implicit_;
+  ImplicitViscosityControl implicit_control_;
+  ViscousSolveStats last_solve_;
+  ViscousTotals totals_;
 };
 
 }  // namespace sph

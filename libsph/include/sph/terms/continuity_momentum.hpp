@@ -85,9 +85,20 @@ void continuity_and_momentum(const CellGrid<D>& grid, Particles<D>& p, const K& 
   const int nph = static_cast<int>(model.mu.size());
   const bool table = !ApparentViscosity && (!General || nph <= max_phase_table);
   std::array<Real, max_phase_table * max_phase_table> mu_tab{};
+  // Pairs of two implicitly integrated particles, or of one and a wall, are left to the implicit
+  // solve (terms/implicit_viscosity.hpp): their entries are 0 (keep = 1 - imp_i imp_j, and a wall
+  // neighbour takes i's phase, so 1 - imp_i).
+  const bool implicit = model.implicit();
+  const Real* const imp = implicit ? model.implicit_viscous.data() : nullptr;
+  std::array<Real, max_phase_table> mu_wall{};  // a wall neighbour's pair viscosity: 2 mu_i
   if (table)
-    for (int a = 0; a < nph; ++a)
-      for (int c = 0; c < nph; ++c) mu_tab[a * nph + c] = pair_viscosity(mu[a], mu[c]);
+    for (int a = 0; a < nph; ++a) {
+      const Real keep_wall = implicit ? 1 - imp[a] : Real(1);
+      mu_wall[a] = keep_wall * (2 * mu[a]);
+      for (int c = 0; c < nph; ++c)
+        mu_tab[a * nph + c] =
+            (implicit ? 1 - imp[a] * imp[c] : Real(1)) * pair_viscosity(mu[a], mu[c]);
+    }
 
 #pragma omp parallel
   {
@@ -172,10 +183,11 @@ void continuity_and_momentum(const CellGrid<D>& grid, Particles<D>& p, const K& 
                 // Morris: mu_ij (x_ij . grad W) / (rho_i rho_j (r^2 + eta^2)) u_ij.
                 Real mu_pair;
                 if (table) {
-                  mu_pair = fj * mu_tab[row + phj] + (1 - fj) * (2 * mui);
+                  mu_pair = fj * mu_tab[row + phj] + (1 - fj) * mu_wall[phi];
                 } else {
                   const Real muj_fluid = ApparentViscosity ? eta[j] : mu[phj];
                   mu_pair = pair_viscosity(mui, fj * muj_fluid + (1 - fj) * mui);
+                  if (implicit) mu_pair *= 1 - imp[phi] * imp[phj];
                 }
                 const Real vis = morris * mrr * mu_pair * F * reg;
                 const Real ujx = fj * vjx + (1 - fj) * vw_flat[2 * j];
