@@ -2,7 +2,7 @@
 # Restart is bit for bit: a run of M steps and a run of N steps resumed to M steps give the same
 # final checkpoint (byte for byte), the same timeseries.csv, the same snapshots and XDMF index,
 # for a water dam break (also with [neighbors] re-sorting every 7 steps on 5x5 cells), a saturated
-# sand bed and Zech's dam break with evolving h and a gate
+# sand bed (also with the implicit viscous solve) and Zech's dam break with evolving h and a gate
 # removed after the restart. Both stop with exit code 5 (--max-steps).
 source "$(dirname "$0")/sph_run_test.sh"
 
@@ -36,6 +36,9 @@ case_() {  # name, N, M, scene, --set ...
 
 case_ water 60 120 dam_break.toml --set discretisation.dx=0.02 --set time.output_interval=0.005
 case_ sediment 60 120 bed_at_rest.toml --set time.output_interval=0.005
+# The implicit viscous solve: its warm start (a_visc) and totals are in the checkpoint.
+case_ implicit 60 120 bed_at_rest.toml --set time.output_interval=0.005 \
+  --set numerics.viscous_integration='"implicit"' --set phases.sand.viscosity_cap=1e5
 # Re-sorting every 7 steps, stopped between two sorts (61 = 7 x 8 + 5): the sort schedule follows
 # the step count and the checkpoint keeps the storage order, so the resume is still exact.
 case_ sort_interval 61 120 dam_break.toml --set discretisation.dx=0.02 \

@@ -6,10 +6,13 @@
 //  - Bingham channel flow (the case of test_bingham.cpp) at the CFL-limited dt: plug velocity
 //    within 5% and plug edge within 2 dx of the analytic solution, and the plug velocity changes
 //    by less than 2% as the viscosity cap goes from 1e2 to 1e5 mu_p;
+//  - a saturated bed at rest under still water with a cap of 1e5 Pa s stays at rest at the acoustic
+//    step (the 20 s run and the creep against the cap are in docs/validation.md);
 //  - the time step no longer carries the viscous limit of the implicit phases.
 #include <fmt/core.h>
 
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 #include <sph/kernels/kernels.hpp>
 #include <sph/scene/simulation.hpp>
@@ -220,4 +223,48 @@ TEST_CASE("implicit viscosity: Bingham plug independent of the viscosity cap",
                m, 100 * (hi / lo - 1));
     CHECK(hi / lo - 1 < 0.02);
   }
+}
+
+TEST_CASE("implicit viscosity: saturated bed at rest with a stiff cap at the acoustic step",
+          "[validation][implicit][sediment]") {
+  // configs/bed_at_rest.toml with the cap at 1e5 Pa s (explicit viscous step 4e-7 s, 375x below
+  // the acoustic one), 2 s: the bed stays at rest and the step is the acoustic one throughout.
+  const auto cfg = load_scene_config(std::string(SPH_SOURCE_DIR) + "/configs/bed_at_rest.toml",
+                                     {"numerics.viscous_integration=\"implicit_excess\"",
+                                      "phases.sand.viscosity_cap=1e5"});
+  constexpr int kSand = 1;
+  const Real dx = cfg.discretisation.dx, H = 0.3, L = 0.4;
+  Simulation<2, CubicSpline<2>> sim(cfg, CubicSpline<2>(cfg.h()));
+  const auto top = [&](const Particles<2>& p) {
+    std::vector<Real> t(static_cast<std::size_t>(std::lround(L / dx)), -1);
+    for (Index i = 0; i < p.size(); ++i) {
+      if (!p.is_fluid(i) || p.phase[i] != kSand) continue;
+      const auto k = static_cast<std::size_t>(std::clamp(p.x[i][0] / dx, Real(0), L / dx - 1));
+      t[k] = std::max(t[k], p.x[i][1]);
+    }
+    return t;
+  };
+  const auto top0 = top(sim.particles());
+  bool viscous_limited = false, converged = true;
+  while (sim.time() < cfg.time.end) {
+    sim.step(cfg.time.end);
+    viscous_limited = viscous_limited || sim.last_limit() == DtLimit::viscous;
+    converged = converged && sim.viscous_solve().converged;
+  }
+  CHECK(converged);
+  const auto& p = sim.particles();
+  Real vmax = 0, disp = 0;
+  for (Index i = 0; i < p.size(); ++i)
+    if (p.is_fluid(i) && p.phase[i] == kSand) vmax = std::max(vmax, p.v[i].norm());
+  const auto top1 = top(p);
+  for (std::size_t k = 0; k < top0.size(); ++k) disp = std::max(disp, std::abs(top1[k] - top0[k]));
+  const auto& t = sim.viscous_totals();
+  fmt::print(
+      "implicit bed at rest, cap 1e5 Pa s, {} s: fastest sand particle {:.3e} m/s ({:.2e} sqrt(g "
+      "H)), surface moved {:.3f} dx; {} steps, {:.1f} CG iterations per step (max {})\n",
+      sim.time(), vmax, vmax / std::sqrt(9.81 * H), disp / dx, sim.steps(),
+      static_cast<double>(t.iterations) / t.solves, t.max_iterations);
+  CHECK(vmax < 1e-3 * std::sqrt(9.81 * H));
+  CHECK(disp < 0.1 * dx);
+  CHECK_FALSE(viscous_limited);
 }

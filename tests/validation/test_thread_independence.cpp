@@ -1,8 +1,8 @@
 // Results do not depend on the number of threads: short runs with 1 and 2 threads give
 // bit-identical particle states (gather loops, no atomics, deterministic sort): the dam break
 // with both viscosity operators, and sediment scenes (a saturated sand bed with its pore-pressure
-// columns, Zech's dam break over sand with evolving h and a gate), there over every registered
-// field.
+// columns, Zech's dam break over sand with evolving h and a gate, both also with the implicit
+// viscous solve), there over every registered field.
 #include <omp.h>
 
 #include <catch2/catch.hpp>
@@ -84,6 +84,12 @@ TEST_CASE("1 and 2 threads give identical sediment states in every field",
       {"bed_at_rest.toml", {}},
       {"zech_dambreak.toml",
        {"discretisation.dx=0.02", "time.start=-0.004", "discretisation.evolving_h=true"}},
+      // The implicit viscous solve: its CG sums are fixed-order (sph/core/fixed_order_sum.hpp).
+      {"bed_at_rest.toml",
+       {"numerics.viscous_integration=\"implicit\"", "phases.sand.viscosity_cap=1e5"}},
+      {"zech_dambreak.toml",
+       {"discretisation.dx=0.02", "time.start=-0.004", "discretisation.evolving_h=true",
+        "numerics.viscous_integration=\"implicit\""}},
   };
   for (const auto& c : cases) {
     const auto cfg = load_scene_config(dir + c.file, c.sets);

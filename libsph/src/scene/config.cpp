@@ -635,12 +635,13 @@ void read_numerics(const Context& ctx, toml::table& root, SceneConfig& cfg) {
   c.artificial_viscosity = t.real("artificial_viscosity", 0.0, closed(0, 10), "");
   c.viscosity_operator = t.choice("viscosity_operator", {"morris", "strain_rate"});
   c.boundary = t.choice("boundary", {"adami", "dynamic"});
-  c.viscous_integration = t.choice("viscous_integration", {"explicit", "implicit"});
-  if (c.viscous_integration == "implicit" && c.viscosity_operator != "morris")
+  c.viscous_integration =
+      t.choice("viscous_integration", {"explicit", "implicit", "implicit_excess"});
+  if (c.viscous_integration != "explicit" && c.viscosity_operator != "morris")
     t.fail("viscous_integration",
-           "numerics.viscous_integration = \"implicit\" needs numerics.viscosity_operator = "
-           "\"morris\" (the implicit solve is the Morris operator), got \"" +
-               c.viscosity_operator + "\"");
+           "numerics.viscous_integration = \"" + c.viscous_integration +
+               "\" needs numerics.viscosity_operator = \"morris\" (the implicit solve is the "
+               "Morris operator), got \"" + c.viscosity_operator + "\"");
   c.viscous_tolerance = t.real("viscous_tolerance", 1e-6, Range{Bound{0, false, {}}, Bound{0.1, true, {}}}, "");
   c.viscous_max_iterations = t.integer("viscous_max_iterations", 500, 1, 100000, "");
   c.viscous_picard_updates = t.integer("viscous_picard_updates", 0, 0, 5, "");

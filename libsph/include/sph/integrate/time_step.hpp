@@ -24,6 +24,23 @@ struct StepLimit {
   DtLimit limit;
 };
 
+/// The acoustic limit C_cfl h / (c_max + |v|_max) alone [s] (a max-reduction: the same for any
+/// thread count).
+template <int D>
+Real acoustic_time_step(const Particles<D>& p, const Model<D>& model, const TimeStepControl& c) {
+  Real v2 = 0, cmax = 0;
+  const Index n = p.size();
+#pragma omp parallel for schedule(static) reduction(max : v2, cmax)
+  for (Index i = 0; i < n; ++i) {
+    if (!p.is_fluid(i)) continue;
+    v2 = std::max(v2, p.v[i].squaredNorm());
+    const Tait& e = model.eos[p.phase[i]];
+    const Real s = std::max(p.rho[i] / e.rho0, Real(0));
+    cmax = std::max(cmax, e.c0 * s * s * s);
+  }
+  return c.cfl * model.h / (cmax + std::sqrt(v2));
+}
+
 /// Maxima over fluid particles of |v|, |a| and the sound speed: a max-reduction, so the same for
 /// any thread count.
 template <int D>

@@ -63,6 +63,7 @@ class Simulation {
     implicit_control_.tolerance = cfg.numerics.viscous_tolerance;
     implicit_control_.max_iterations = cfg.numerics.viscous_max_iterations;
     implicit_control_.picard_updates = cfg.numerics.viscous_picard_updates;
+    split_ = cfg.numerics.viscous_integration == "implicit_excess";
     gate_removed_.assign(cfg.gates.size(), false);
     remove_due_gates();
     grid_.update(p_);
@@ -75,8 +76,9 @@ class Simulation {
     timed(times_.grid, [&] { grid_.bin(p_.x); });
     // Between re-sorts the grid reaches the particles through its index list ([neighbors]).
     if (steps_ % cfg_.neighbors.sort_interval == 0) timed(times_.sort, [&] { grid_.reorder(p_); });
-    compute_rates();
     const bool implicit = model_.implicit();
+    if (implicit && split_) mu_carry_ = carried_viscosity();
+    compute_rates();
     if (implicit) add_lagged_viscous_acceleration();
     limit_ = next_time_step(p_, model_, control_);
     const Real dt = std::min(limit_.dt, t_max - t_);
@@ -125,9 +127,9 @@ class Simulation {
       const bool general = pair_pass_is_general(model_, p_.has_stress());
       const auto rates = [&]<bool Apparent, bool Evolving>() {
         if (general)
-          continuity_and_momentum<Apparent, Evolving, true>(grid_, p_, W_, model_);
+          continuity_and_momentum<Apparent, Evolving, true>(grid_, p_, W_, model_, mu_carry_);
         else
-          continuity_and_momentum<Apparent, Evolving, false>(grid_, p_, W_, model_);
+          continuity_and_momentum<Apparent, Evolving, false>(grid_, p_, W_, model_, mu_carry_);
       };
       const bool evolving = model_.evolving_h;
       if (apparent && evolving)
@@ -196,6 +198,18 @@ class Simulation {
       gate_removed_[k] = true;
     }
   }
+  /// viscous_integration = "implicit_excess": the pair viscosity [Pa s] the explicit pass can
+  /// carry at this step, 2 C_v h^2 rho0 / dt_a: the pair viscosity 2 eta of a phase at the
+  /// explicit limit eta = C_v h^2 rho0 / dt_a, with dt_a the fixed step or the acoustic limit
+  /// C_cfl h / (c_max + |v|_max) of the state now (the step cannot exceed it) and rho0 the
+  /// lightest implicit phase's. The pair viscosity above it goes to the implicit solve.
+  Real carried_viscosity() const {
+    Real rho_min = std::numeric_limits<Real>::infinity();
+    for (std::size_t k = 0; k < model_.eos.size(); ++k)
+      if (model_.is_implicit(static_cast<int>(k))) rho_min = std::min(rho_min, model_.eos[k].rho0);
+    const Real dt_a = control_.fixed ? control_.dt_fixed : acoustic_time_step(p_, model_, control_);
+    return 2 * control_.viscous * model_.h * model_.h * rho_min / dt_a;
+  }
   /// The predictor's viscous term of the implicit particles: the viscous acceleration of the
   /// last solve (zero at the start), so that v* = v + dt/2 (a(n) + a_visc).
   void add_lagged_viscous_acceleration() {
@@ -207,14 +221,14 @@ class Simulation {
   /// The backward-Euler viscous solve of the corrector, with `picard_updates` re-evaluations of
   /// the apparent viscosity at the solved velocity.
   void solve_viscous(Real dt) {
-    last_solve_ = implicit_.solve(grid_, p_, W_, model_, dt, implicit_control_);
+    last_solve_ = implicit_.solve(grid_, p_, W_, model_, dt, implicit_control_, mu_carry_);
     for (int k = 0; k < implicit_control_.picard_updates && p_.has_apparent_viscosity(); ++k) {
       timed(times_.rheology, [&] {
         apparent_viscosity(grid_, p_, W_, model_,
                            model_.saturated_sediment() ? &pore_ : nullptr);
       });
       const int before = last_solve_.iterations;
-      last_solve_ = implicit_.solve(grid_, p_, W_, model_, dt, implicit_control_);
+      last_solve_ = implicit_.solve(grid_, p_, W_, model_, dt, implicit_control_, mu_carry_);
       last_solve_.iterations += before;
     }
     totals_.add(last_solve_);
@@ -242,6 +256,8 @@ class Simulation {
   ImplicitViscosityControl implicit_control_;
   ViscousSolveStats last_solve_;
   ViscousTotals totals_;
+  bool split_ = false;  ///< viscous_integration = "implicit_excess"
+  Real mu_carry_ = 0;   ///< [Pa s] see carried_viscosity
 };
 
 }  // namespace sph

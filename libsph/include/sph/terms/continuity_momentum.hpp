@@ -51,7 +51,7 @@ bool pair_pass_is_general(const Model<D>& model, bool has_stress) noexcept {
 template <bool ApparentViscosity = false, bool EvolvingH = false, bool General = true, int D,
           class K>
 void continuity_and_momentum(const CellGrid<D>& grid, Particles<D>& p, const K& W,
-                             const Model<D>& model) {
+                             const Model<D>& model, Real mu_carry = 0) {
   static_assert(D == 2, "the pair pass is 2D");
   const Index n = p.size();
   const Real eta2 = model.eta2();
@@ -85,21 +85,25 @@ void continuity_and_momentum(const CellGrid<D>& grid, Particles<D>& p, const K& 
   const int nph = static_cast<int>(model.mu.size());
   const bool table = !ApparentViscosity && (!General || nph <= max_phase_table);
   std::array<Real, max_phase_table * max_phase_table> mu_tab{};
-  // Pairs of two implicitly integrated particles, or of one and a wall, are left to the implicit
-  // solve (terms/implicit_viscosity.hpp): their entries are 0 (keep = 1 - imp_i imp_j, and a wall
-  // neighbour takes i's phase, so 1 - imp_i).
+  // Pairs of two implicitly integrated particles, or of one and a wall, keep only the part
+  // min(mu_ij, mu_carry) of their pair viscosity here (mu_carry: what the step can carry
+  // explicitly, 0 with viscous_integration = "implicit"); the rest is the implicit solve's
+  // (terms/implicit_viscosity.hpp). imp_i imp_j is 1 for such a pair (a wall neighbour takes i's
+  // phase), 0 for every other.
   const bool implicit = model.implicit();
   const Real* const imp = implicit ? model.implicit_viscous.data() : nullptr;
+  const auto explicit_part = [&](Real mu_ij, Real imp_ij) SPH_INLINE {
+    return mu_ij - imp_ij * std::max(mu_ij - mu_carry, Real(0));
+  };
   std::array<Real, max_phase_table> mu_wall{};  // a wall neighbour's pair viscosity: 2 mu_i
   if (table)
     for (int a = 0; a < nph; ++a) {
-      const Real keep_wall = implicit ? 1 - imp[a] : Real(1);
-      mu_wall[a] = keep_wall * (2 * mu[a]);
-      for (int c = 0; c < nph; ++c)
-        mu_tab[a * nph + c] =
-            (implicit ? 1 - imp[a] * imp[c] : Real(1)) * pair_viscosity(mu[a], mu[c]);
+      mu_wall[a] = implicit ? explicit_part(2 * mu[a], imp[a]) : 2 * mu[a];
+      for (int c = 0; c < nph; ++c) {
+        const Real mu_ac = pair_viscosity(mu[a], mu[c]);
+        mu_tab[a * nph + c] = implicit ? explicit_part(mu_ac, imp[a] * imp[c]) : mu_ac;
+      }
     }
-
 #pragma omp parallel
   {
     NeighborBatch<D> b;
@@ -187,7 +191,7 @@ void continuity_and_momentum(const CellGrid<D>& grid, Particles<D>& p, const K& 
                 } else {
                   const Real muj_fluid = ApparentViscosity ? eta[j] : mu[phj];
                   mu_pair = pair_viscosity(mui, fj * muj_fluid + (1 - fj) * mui);
-                  if (implicit) mu_pair *= 1 - imp[phi] * imp[phj];
+                  if (implicit) mu_pair = explicit_part(mu_pair, imp[phi] * imp[phj]);
                 }
                 const Real vis = morris * mrr * mu_pair * F * reg;
                 const Real ujx = fj * vjx + (1 - fj) * vw_flat[2 * j];

@@ -45,14 +45,13 @@ inline bool implicitly_viscous(const Particles<D>& p, const Model<D>& model, Ind
   return p.kind[i] == Kind::fluid && model.implicit_viscous[p.phase[i]] > 0;
 }
 
-/// The no-slip ratio beta of fluid i and wall j (x_ij = x_i - x_j): the wall particle's depth
-/// behind the wall surface over i's distance in front of it, at least half a spacing (as
-/// dummy_wall_state's averaged ghost velocity uses it); 1 for a wall particle without a normal,
+/// The no-slip ratio beta of a fluid particle i and wall j (x_ij = x_i - x_j): the wall particle's
+/// depth behind the wall surface over i's distance in front of it, at least half a spacing (the
+/// floor dummy_wall_state puts on its averaged distance); 1 for a wall particle without a normal,
 /// 0 for dynamic boundary particles (their own velocity is the Dirichlet value).
 template <int D>
-inline Real no_slip_ratio(const Particles<D>& p, const Model<D>& model, Index i, Index j, Real dx,
+inline Real no_slip_ratio(const Particles<D>& p, const Model<D>& model, Index j, Real dx,
                           Real dy) noexcept {
-  (void)i;
   if (model.boundary == BoundaryMethod::dynamic || !p.has_wall_velocity()) return 0;
   const Vec<D>& n = p.wall_normal[j];
   if (n.squaredNorm() == 0) return 1;
@@ -70,12 +69,13 @@ class ImplicitViscosity {
   /// the wall velocities are those of the midpoint evaluation.
   template <class K>
   ViscousSolveStats solve(const CellGrid<D>& grid, Particles<D>& p, const K& W,
-                          const Model<D>& model, Real dt, const ImplicitViscosityControl& c);
+                          const Model<D>& model, Real dt, const ImplicitViscosityControl& c,
+                          Real mu_carry = 0);
 
  private:
   template <class K>
   bool assemble(const CellGrid<D>& grid, const Particles<D>& p, const K& W, const Model<D>& model,
-                Real dt);
+                Real dt, Real mu_carry);
   void apply(const std::vector<Real>& x, std::vector<Real>& y) const;
 
   std::vector<Index> rows_;   ///< particle of each unknown, ascending
@@ -94,7 +94,7 @@ class ImplicitViscosity {
 template <int D>
 template <class K>
 bool ImplicitViscosity<D>::assemble(const CellGrid<D>& grid, const Particles<D>& p, const K& W,
-                                    const Model<D>& model, Real dt) {
+                                    const Model<D>& model, Real dt, Real mu_carry) {
   static_assert(D == 2, "the implicit viscous solve is 2D");
   const Index ns = static_cast<Index>(rows_.size());
   const Real eta2 = model.eta2();
@@ -126,15 +126,16 @@ bool ImplicitViscosity<D>::assemble(const CellGrid<D>& grid, const Particles<D>&
                                   : W.grad_factor(rr);
           const Real muj = wall ? mui : (eta ? eta[j] : model.mu[p.phase[j]]);
           // Written symmetric in i and j, so that c_ij == c_ji to the last bit.
-          const Real cij = (mi * p.m[j]) * pair_viscosity(mui, muj) * (-F) * (r2 / (r2 + eta2)) /
-                           (rhoi * p.rho[j]);
+          // The part of the pair viscosity above what the explicit pass carries.
+          const Real mu_ij = std::max(pair_viscosity(mui, muj) - mu_carry, Real(0));
+          const Real cij = (mi * p.m[j]) * mu_ij * (-F) * (r2 / (r2 + eta2)) / (rhoi * p.rho[j]);
           const Real a = dt * cij;
           diag += a;
           if (wall) {
             // No-slip through the pair's own ghost velocity u_j = v_w - beta (v_i - v_w) (Morris
             // et al. 1997): c_ij (v_i - u_j) = (1 + beta) c_ij (v_i - v_w), so the wall adds to
             // the diagonal only and the system stays symmetric (see the file comment).
-            const Real beta = no_slip_ratio(p, model, i, j, b.dx[0][k], b.dx[1][k]);
+            const Real beta = no_slip_ratio(p, model, j, b.dx[0][k], b.dx[1][k]);
             const Real aw = (1 + beta) * a;
             diag += aw - a;
             bx += aw * p.v[j][0];
@@ -181,7 +182,7 @@ template <int D>
 template <class K>
 ViscousSolveStats ImplicitViscosity<D>::solve(const CellGrid<D>& grid, Particles<D>& p, const K& W,
                                               const Model<D>& model, Real dt,
-                                              const ImplicitViscosityControl& c) {
+                                              const ImplicitViscosityControl& c, Real mu_carry) {
   const Index n = p.size();
   rows_.clear();
   local_.assign(n, -1);
@@ -208,7 +209,7 @@ ViscousSolveStats ImplicitViscosity<D>::solve(const CellGrid<D>& grid, Particles
   for (;;) {
     col_.resize(static_cast<std::size_t>(ns) * width_);
     coef_.resize(static_cast<std::size_t>(ns) * width_);
-    if (assemble(grid, p, W, model, dt)) break;
+    if (assemble(grid, p, W, model, dt, mu_carry)) break;
     width_ *= 2;
   }
 
