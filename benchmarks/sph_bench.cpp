@@ -22,7 +22,8 @@
 namespace {
 
 std::string scene_text(double dp, double h_over_dx, const std::string& kernel, bool sediment,
-                       int cells_per_support, int sort_interval) {
+                       int cells_per_support, int sort_interval, double cap,
+                       const std::string& viscous) {
   // The sand bed: the bridge-scour sand (docs/bridge.md) with a lower viscosity cap, so that the
   // acoustic limit, not the viscous one, sets the step as in the water case.
   const std::string bed = R"(
@@ -33,7 +34,7 @@ rheology = "hbp"
 dynamic_viscosity = 1.0e-2
 power_index = 1.0
 papanastasiou_m = 100.0
-viscosity_cap = 200.0
+viscosity_cap = {cap}
 yield_criterion = "drucker_prager"
 friction_angle = 35.0
 cohesion = 0.0
@@ -44,6 +45,7 @@ phase = "sand"
 min = [0.0, 0.0]
 max = [4.0, 0.2]
 )";
+  const std::string bed_text = fmt::format(fmt::runtime(bed), fmt::arg("cap", cap));
   const double y0 = sediment ? 0.2 : 0.0;
   const double margin = 0.1 + 3 * dp;  // the domain holds the 3-layer wall band at any dp
   return fmt::format(R"(
@@ -60,6 +62,7 @@ kernel = "{}"
 [numerics]
 density_diffusion = "fourtakas"
 delta = 0.1
+viscous_integration = "{}"
 [neighbors]
 cells_per_support = {}
 sort_interval = {}
@@ -77,9 +80,9 @@ min = [0.0, 0.0]
 max = [4.0, 3.0]
 open_top = true
 )",
-                     -margin, -margin, 4 + margin, 3 + margin, dp, h_over_dx, kernel,
+                     -margin, -margin, 4 + margin, 3 + margin, dp, h_over_dx, kernel, viscous,
                      cells_per_support, sort_interval, y0, y0 + 2.0) +
-         (sediment ? bed : "");
+         (sediment ? bed_text : "");
 }
 
 }  // namespace
@@ -90,6 +93,8 @@ int main(int argc, char** argv) {
   int threads = 0, steps = 0, warmup = 5, cells_per_support = 1, sort_interval = 1;
   double sim_time = 0.1;
   bool sediment = false;
+  double cap = 200.0;
+  std::string viscous = "explicit";
   std::string kernel = "wendland_c2";
   bool json = false;
   app.add_option("--dp", dp, "particle spacing [m]")->check(CLI::Range(1e-4, 0.1));
@@ -99,6 +104,11 @@ int main(int argc, char** argv) {
   app.add_option("--steps", steps, "timed steps, instead of --sim-time")
       ->check(CLI::Range(1, 1000000));
   app.add_flag("--sediment", sediment, "the dam break over a 0.2 m saturated sand bed");
+  app.add_option("--cap", cap, "the sand's viscosity cap [Pa s] (default 200)")
+      ->check(CLI::Range(1.0, 1e9));
+  app.add_option("--viscous-integration", viscous,
+                 "[numerics] viscous_integration: explicit | implicit | implicit_excess")
+      ->check(CLI::IsMember({"explicit", "implicit", "implicit_excess"}));
   app.add_option("--warmup", warmup, "untimed steps first")->check(CLI::Range(0, 10000));
   app.add_option("--h-over-dx", h_over_dx, "h / dp")->check(CLI::Range(0.9, 3.0));
   app.add_option("--kernel", kernel, "wendland_c2 | cubic_spline");
@@ -113,13 +123,14 @@ int main(int argc, char** argv) {
   if (threads > 0) omp_set_num_threads(threads);
 
   const auto cfg = sph::parse_scene_config(
-      scene_text(dp, h_over_dx, kernel, sediment, cells_per_support, sort_interval),
+      scene_text(dp, h_over_dx, kernel, sediment, cells_per_support, sort_interval, cap, viscous),
       "sph_bench scene");
   return sph::with_kernel<2>(cfg.discretisation.kernel, cfg.h(), [&](const auto& W) {
     using K = std::decay_t<decltype(W)>;
     sph::Simulation<2, K> sim(cfg, W);
     for (int k = 0; k < warmup; ++k) sim.step(cfg.time.end);
     const auto before = sim.pass_times();
+    const long cg0 = sim.viscous_totals().iterations;
     const double t_sim0 = sim.time();
     const auto t0 = std::chrono::steady_clock::now();
     if (steps > 0)
@@ -130,6 +141,8 @@ int main(int argc, char** argv) {
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const auto& after = sim.pass_times();
+    const double cg_per_step =
+        static_cast<double>(sim.viscous_totals().iterations - cg0) / std::max(steps, 1);
     const long n = sim.particles().size();
     const long pairs = sim.count_pairs();  // ordered pairs i != j within the support
     const double evals = 2.0 * steps;      // force evaluations
@@ -159,6 +172,10 @@ int main(int argc, char** argv) {
       o.set("ms_per_step_stress", (after.stress - before.stress) * per);
       o.set("ms_per_step_continuity_momentum", (after.rates - before.rates) * per);
       o.set("ms_per_step_integrate", (after.integrate - before.integrate) * per);
+      o.set("ms_per_step_viscous_solve", (after.viscous_solve - before.viscous_solve) * per);
+      o.set("viscous_integration", viscous).set("viscosity_cap_Pa_s", cap);
+      o.set("cg_iterations_per_step", cg_per_step);
+      o.set("wall_time_per_simulated_second_s", wall / (sim.time() - t_sim0));
       fmt::print("{}\n", o.str());
     } else {
       fmt::print(
@@ -177,11 +194,15 @@ int main(int argc, char** argv) {
                  rss / n);
       fmt::print(
           "  per step [ms]: grid {:.3f}  sort {:.3f}  eos+walls {:.3f}  rheology {:.3f}  "
-          "stress {:.3f}  continuity+momentum {:.3f}  integrate {:.3f}\n",
+          "stress {:.3f}  continuity+momentum {:.3f}  integrate {:.3f}  viscous solve {:.3f}\n",
           (after.grid - before.grid) * per, (after.sort - before.sort) * per,
           (after.boundary - before.boundary) * per, (after.rheology - before.rheology) * per,
           (after.stress - before.stress) * per, (after.rates - before.rates) * per,
-          (after.integrate - before.integrate) * per);
+          (after.integrate - before.integrate) * per,
+          (after.viscous_solve - before.viscous_solve) * per);
+      fmt::print("  wall time per simulated second {:.1f} s; viscous integration {}, {:.1f} CG "
+                 "iterations per step\n",
+                 wall / (sim.time() - t_sim0), viscous, cg_per_step);
     }
     return 0;
   });

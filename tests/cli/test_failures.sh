@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Numerical failures: a NaN injected into one particle, an exploding time step (one particle
 # made fast, or the whole block), a wall particle
-# pushed off its place, a density out of band and a jet leaving the domain each stop the run with
+# pushed off its place, a density out of band, an implicit viscous solve that does not converge and
+# a jet leaving the domain each stop the run with
 # exit code 6 and one message naming the particle and the step; failed_state.h5 is written and
 # h5py reads it. With [checks] outside = "remove" the jet's particles are removed instead,
 # counted by side in timeseries.csv, and mass + removed mass is the initial mass at every row.
@@ -41,6 +42,12 @@ PY
   echo "ok $name: $(cut -c1-160 "$work/$name.log")..."
 }
 
+# An implicit viscous solve held to 1 iteration at an unreachable tolerance: exit 6 at the first
+# step, naming the residual and the particle where it is largest (not a hang).
+check viscous_solve 1 1 "the implicit viscous solve did not converge: relative residual" \
+  "$run" "$src/configs/bed_at_rest.toml" --set numerics.viscous_integration='"implicit"' \
+  --set phases.sand.viscosity_cap=1e5 --set numerics.viscous_max_iterations=1 \
+  --set numerics.viscous_tolerance=1e-12
 check nan 5 1 "NaN or Inf in the state or rates of particle" \
   env SPH_TEST_INJECT=nan@5 "$run" "$scene" "${base[@]}"
 check exploding_dt 5 1 "is below checks.dt_min = 1e-09 s; the limiting speed: particle" \
