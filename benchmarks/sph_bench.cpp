@@ -200,9 +200,10 @@ int main(int argc, char** argv) {
           (after.stress - before.stress) * per, (after.rates - before.rates) * per,
           (after.integrate - before.integrate) * per,
           (after.viscous_solve - before.viscous_solve) * per);
-      fmt::print("  wall time per simulated second {:.1f} s; viscous integration {}, {:.1f} CG "
-                 "iterations per step\n",
-                 wall / (sim.time() - t_sim0), viscous, cg_per_step);
+      fmt::print(
+          "  wall time per simulated second {:.1f} s; viscous integration {}, {:.1f} CG "
+          "iterations per step\n",
+          wall / (sim.time() - t_sim0), viscous, cg_per_step);
     }
     return 0;
   });

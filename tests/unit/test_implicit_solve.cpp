@@ -58,7 +58,8 @@ g = [0.0, -9.81]
 [discretisation]
 dx = 0.01
 [numerics]
-viscous_integration = ")" + integration + R"("
+viscous_integration = ")" + integration +
+                                R"("
 [phases.mud]
 rho0 = 1800.0
 c0 = 20.0
@@ -92,7 +93,8 @@ TEST_CASE("implicit solve satisfies the backward-Euler Morris equations", "[impl
   // A shear flow with a vortex on top, so that every pair has a relative velocity.
   for (Index i = 0; i < p.size(); ++i)
     if (p.is_fluid(i))
-      p.v[i] = Vec2(0.3 * p.x[i][1] + 0.1 * std::sin(20 * p.x[i][0]), 0.05 * std::cos(30 * p.x[i][1]));
+      p.v[i] =
+          Vec2(0.3 * p.x[i][1] + 0.1 * std::sin(20 * p.x[i][0]), 0.05 * std::cos(30 * p.x[i][1]));
   sim.compute_rates();  // eta, wall state and a at this state
   for (Index i = 0; i < p.size(); ++i) p.v0[i] = p.v[i];
   const Real dt = 1e-3;  // ~50x the explicit viscous limit at the cap
@@ -138,8 +140,8 @@ TEST_CASE("implicit solve satisfies the backward-Euler Morris equations", "[impl
     // a_visc is the viscous acceleration the solve applied.
     CHECK((p.a_visc[i] - (p.v[i] - vtilde) / dt).norm() < 1e-9 * (1 + p.a_visc[i].norm()));
   }
-  INFO("largest equation residual " << worst << " m/s against a viscous change of up to "
-                                    << scale << " m/s");
+  INFO("largest equation residual " << worst << " m/s against a viscous change of up to " << scale
+                                    << " m/s");
   CHECK(scale > 1e-3);          // the solve did change the velocities
   CHECK(worst < 1e-8 * scale);  // and they satisfy the equations
 }

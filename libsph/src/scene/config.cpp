@@ -641,8 +641,10 @@ void read_numerics(const Context& ctx, toml::table& root, SceneConfig& cfg) {
     t.fail("viscous_integration",
            "numerics.viscous_integration = \"" + c.viscous_integration +
                "\" needs numerics.viscosity_operator = \"morris\" (the implicit solve is the "
-               "Morris operator), got \"" + c.viscosity_operator + "\"");
-  c.viscous_tolerance = t.real("viscous_tolerance", 1e-6, Range{Bound{0, false, {}}, Bound{0.1, true, {}}}, "");
+               "Morris operator), got \"" +
+               c.viscosity_operator + "\"");
+  c.viscous_tolerance =
+      t.real("viscous_tolerance", 1e-6, Range{Bound{0, false, {}}, Bound{0.1, true, {}}}, "");
   c.viscous_max_iterations = t.integer("viscous_max_iterations", 500, 1, 100000, "");
   c.viscous_picard_updates = t.integer("viscous_picard_updates", 0, 0, 5, "");
 }

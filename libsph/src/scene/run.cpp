@@ -256,7 +256,7 @@ SceneEstimate estimate_with(const SceneConfig& cfg, const K& kernel) {
     // Sound speed c0 (1 + 10%) for the density variation of weak compressibility.
     e.dt = n.cfl * e.h / (1.1 * e.c0_max);
     e.dt_limit = "cfl";
-    const Real nu = sim.model().max_kinematic_viscosity();
+    const Real nu = sim.model().explicit_kinematic_viscosity();  // implicit phases: no limit
     if (nu > 0 && n.viscous_factor * e.h * e.h / nu < e.dt) {
       e.dt = n.viscous_factor * e.h * e.h / nu;
       e.dt_limit = "viscous";

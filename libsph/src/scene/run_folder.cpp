@@ -162,8 +162,9 @@ void RunFolder::finish(const StepState& s, const Particles<2>& p,
     const ViscousTotals& v = s.viscous_totals;
     run_.set("viscous_solves", v.solves).set("viscous_iterations", v.iterations);
     run_.set("viscous_iterations_max", static_cast<long>(v.max_iterations));
-    run_.set("viscous_iterations_per_step",
-             v.solves > 0 ? static_cast<double>(v.iterations) / static_cast<double>(v.solves) : 0.0);
+    run_.set(
+        "viscous_iterations_per_step",
+        v.solves > 0 ? static_cast<double>(v.iterations) / static_cast<double>(v.solves) : 0.0);
   }
   if (add) add(run_);
   run_.write((fs::path(dir_) / "run.json").string());

@@ -2,13 +2,13 @@
 /// The resolved physical and numerical model of a scene, as the passes see it: per-phase
 /// equations of state and viscosities, gravity, and the stabilisation options as enums
 /// (converted once from the scene's method names).
+#include <algorithm>
+#include <limits>
 #include <sph/core/types.hpp>
 #include <sph/eos/tait.hpp>
 #include <sph/rheology/drucker_prager.hpp>
 #include <sph/rheology/herschel_bulkley_papanastasiou.hpp>
 #include <sph/rheology/vand_suspension.hpp>
-#include <algorithm>
-#include <limits>
 #include <vector>
 
 namespace sph {

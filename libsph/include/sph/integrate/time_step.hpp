@@ -2,9 +2,9 @@
 /// Adaptive time step: the smallest of the acoustic CFL, force and viscous limits
 /// (Monaghan 1992; Morris et al. 1997), and which one it was.
 ///   dt_cfl = C_cfl h / (c_max + |v|_max),  dt_f = C_f sqrt(h / |a|_max),  dt_v = C_v h^2 / nu_max
-/// with nu_max the largest kinematic viscosity of any explicitly integrated phase (HBP phases: their
-/// cap eta_max / rho0); the implicitly integrated phases (terms/implicit_viscosity.hpp) do not
-/// limit it.
+/// with nu_max the largest kinematic viscosity of any explicitly integrated phase (HBP phases:
+/// their cap eta_max / rho0); the implicitly integrated phases (terms/implicit_viscosity.hpp) do
+/// not limit it.
 #include <algorithm>
 #include <cmath>
 #include <limits>

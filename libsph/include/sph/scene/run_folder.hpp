@@ -36,7 +36,7 @@ struct StepState {
 /// The StepState of any Simulation.
 template <class Sim>
 StepState step_state(const Sim& sim) {
-  return {sim.time(),       sim.steps(),          sim.last_dt(),
+  return {sim.time(),       sim.steps(),         sim.last_dt(),
           sim.last_limit(), sim.viscous_solve(), sim.viscous_totals()};
 }
 

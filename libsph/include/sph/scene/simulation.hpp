@@ -224,8 +224,7 @@ class Simulation {
     last_solve_ = implicit_.solve(grid_, p_, W_, model_, dt, implicit_control_, mu_carry_);
     for (int k = 0; k < implicit_control_.picard_updates && p_.has_apparent_viscosity(); ++k) {
       timed(times_.rheology, [&] {
-        apparent_viscosity(grid_, p_, W_, model_,
-                           model_.saturated_sediment() ? &pore_ : nullptr);
+        apparent_viscosity(grid_, p_, W_, model_, model_.saturated_sediment() ? &pore_ : nullptr);
       });
       const int before = last_solve_.iterations;
       last_solve_ = implicit_.solve(grid_, p_, W_, model_, dt, implicit_control_, mu_carry_);

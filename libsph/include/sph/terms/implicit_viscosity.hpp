@@ -78,14 +78,14 @@ class ImplicitViscosity {
                 Real dt, Real mu_carry);
   void apply(const std::vector<Real>& x, std::vector<Real>& y) const;
 
-  std::vector<Index> rows_;   ///< particle of each unknown, ascending
-  std::vector<Index> local_;  ///< unknown of each particle, or -1
-  int width_ = 0;             ///< entries per row
-  std::vector<int> count_;    ///< entries in each row
-  std::vector<Index> col_;    ///< unknown of each entry (width_ per row)
-  std::vector<Real> coef_;    ///< dt c_ij of each entry [kg]
-  std::vector<Real> diag_;    ///< m_i + dt sum_j c_ij over S and walls [kg]
-  std::vector<Real> inv_m_;   ///< 1 / m_i
+  std::vector<Index> rows_;                  ///< particle of each unknown, ascending
+  std::vector<Index> local_;                 ///< unknown of each particle, or -1
+  int width_ = 0;                            ///< entries per row
+  std::vector<int> count_;                   ///< entries in each row
+  std::vector<Index> col_;                   ///< unknown of each entry (width_ per row)
+  std::vector<Real> coef_;                   ///< dt c_ij of each entry [kg]
+  std::vector<Real> diag_;                   ///< m_i + dt sum_j c_ij over S and walls [kg]
+  std::vector<Real> inv_m_;                  ///< 1 / m_i
   std::vector<Real> b_, x_, r_, z_, d_, q_;  ///< CG vectors, 2 per unknown (x, y interleaved)
   std::vector<Real> vtilde_;                 ///< v~ = v(n) + dt a(*) [m/s]
   std::vector<Real> partial_;
@@ -122,8 +122,8 @@ bool ImplicitViscosity<D>::assemble(const CellGrid<D>& grid, const Particles<D>&
           const Index lj = wall ? -1 : local_[j];
           if (!wall && lj < 0) continue;  // a neighbour of an explicit phase: in a(*)
           const Real r2 = b.r2[k], rr = std::sqrt(r2);
-          const Real F = evolving ? scaled_grad_factor(W, rr, (hi + p.h[j]) * inv_2h)
-                                  : W.grad_factor(rr);
+          const Real F =
+              evolving ? scaled_grad_factor(W, rr, (hi + p.h[j]) * inv_2h) : W.grad_factor(rr);
           const Real muj = wall ? mui : (eta ? eta[j] : model.mu[p.phase[j]]);
           // Written symmetric in i and j, so that c_ij == c_ji to the last bit.
           // The part of the pair viscosity above what the explicit pass carries.
