@@ -34,7 +34,7 @@ namespace {
 /// acoustic one C_cfl h / c0 of the fastest phase (docs/theory.md section 13).
 std::vector<Real> implicit_phases(const SceneConfig& cfg, const Model<2>& m) {
   std::vector<Real> f(cfg.phases.size(), 0);
-  if (cfg.numerics.viscous_integration == "explicit") return f;
+  if (!cfg.numerics.implicit_viscosity()) return f;
   Real c0 = 0;
   for (const auto& e : m.eos) c0 = std::max(c0, e.c0);
   const Real dt_cfl = cfg.numerics.cfl * m.h / c0;

@@ -637,7 +637,7 @@ void read_numerics(const Context& ctx, toml::table& root, SceneConfig& cfg) {
   c.boundary = t.choice("boundary", {"adami", "dynamic"});
   c.viscous_integration =
       t.choice("viscous_integration", {"explicit", "implicit", "implicit_excess"});
-  if (c.viscous_integration != "explicit" && c.viscosity_operator != "morris")
+  if (c.implicit_viscosity() && c.viscosity_operator != "morris")
     t.fail("viscous_integration",
            "numerics.viscous_integration = \"" + c.viscous_integration +
                "\" needs numerics.viscosity_operator = \"morris\" (the implicit solve is the "

@@ -41,7 +41,7 @@ RunFolder::RunFolder(const SceneConfig& cfg, const std::string& dir,
         "potential_energy_J_per_m", "max_speed_m_per_s", "rho_min_kg_per_m3", "rho_max_kg_per_m3"})
     cols.push_back(c);
   if (cfg.diagnostics.front) cols.push_back("front_x_m");
-  if (cfg.numerics.viscous_integration != "explicit")
+  if (cfg.numerics.implicit_viscosity())
     for (const char* c : {"viscous_iterations", "viscous_residual", "viscous_unknowns"})
       cols.push_back(c);
   if (cfg.checks.outside == "remove") {
@@ -110,7 +110,7 @@ void RunFolder::row(const StepState& s, const Particles<2>& p) {
     const Real bin = cfg_.diagnostics.front_bin * cfg_.discretisation.dx;
     cells.push_back(fmt::format("{:.6g}", front_position(p, start, bin)));
   }
-  if (cfg_.numerics.viscous_integration != "explicit") {
+  if (cfg_.numerics.implicit_viscosity()) {
     cells.push_back(fmt::format("{}", s.viscous.iterations));
     cells.push_back(fmt::format("{:.3e}", s.viscous.residual));
     cells.push_back(fmt::format("{}", s.viscous.unknowns));
@@ -158,7 +158,7 @@ void RunFolder::finish(const StepState& s, const Particles<2>& p,
                        const std::function<void(io::JsonObject&)>& add) {
   if (last_snapshot_time_ != s.time) snapshot(s, p);  // the final state is always on disk
   run_.set("completed", true);
-  if (cfg_.numerics.viscous_integration != "explicit") {
+  if (cfg_.numerics.implicit_viscosity()) {
     const ViscousTotals& v = s.viscous_totals;
     run_.set("viscous_solves", v.solves).set("viscous_iterations", v.iterations);
     run_.set("viscous_iterations_max", static_cast<long>(v.max_iterations));

@@ -12,11 +12,19 @@
 /// nearest fluid neighbour as its reference phase (density and mass from that phase's EOS).
 /// Negative wall pressures are clipped at 0 so that fluid leaving a wall is not sucked back
 /// (documented in docs/theory.md).
+#include <algorithm>
 #include <cmath>
 #include <sph/core/model.hpp>
 #include <sph/neighbors/cell_grid.hpp>
 
 namespace sph {
+
+/// The no-slip extrapolation ratio d_w / d of a wall particle at depth d_w [m] behind the wall
+/// surface and fluid at distance d [m] in front of it, d floored at dx/2: the ghost velocity is
+/// v_w - ratio (v_fluid - v_w). Also the implicit viscous solve's (terms/implicit_viscosity.hpp).
+inline Real no_slip_ratio(Real wall_depth, Real fluid_distance, Real dx) noexcept {
+  return wall_depth / std::max(fluid_distance, Real(0.5) * dx);
+}
 
 template <int D, class K>
 void dummy_wall_state(const CellGrid<D>& grid, Particles<D>& p, const K& W, const Model<D>& model) {
@@ -66,7 +74,7 @@ void dummy_wall_state(const CellGrid<D>& grid, Particles<D>& p, const K& W, cons
         p.p[i] = pw;
         p.rho[i] = eos.density(pw);
         const bool has_normal = n_i.squaredNorm() > 0;
-        const Real ratio = has_normal ? d_i / std::max(sd / sw, Real(0.5) * model.dx) : Real(1);
+        const Real ratio = has_normal ? no_slip_ratio(d_i, sd / sw, model.dx) : Real(1);
         p.vw[i] = p.v[i] - ratio * (svw / sw - p.v[i]);
       } else {
         p.p[i] = 0;

@@ -24,28 +24,13 @@ struct StepLimit {
   DtLimit limit;
 };
 
-/// The acoustic limit C_cfl h / (c_max + |v|_max) alone [s] (a max-reduction: the same for any
-/// thread count).
+/// Maxima over fluid particles of |v|^2, |a|^2 and the sound speed: a max-reduction, so the same
+/// for any thread count.
+struct FluidMaxima {
+  Real v2 = 0, a2 = 0, c = 0;  ///< [m^2/s^2], [m^2/s^4], [m/s]
+};
 template <int D>
-Real acoustic_time_step(const Particles<D>& p, const Model<D>& model, const TimeStepControl& c) {
-  Real v2 = 0, cmax = 0;
-  const Index n = p.size();
-#pragma omp parallel for schedule(static) reduction(max : v2, cmax)
-  for (Index i = 0; i < n; ++i) {
-    if (!p.is_fluid(i)) continue;
-    v2 = std::max(v2, p.v[i].squaredNorm());
-    const Tait& e = model.eos[p.phase[i]];
-    const Real s = std::max(p.rho[i] / e.rho0, Real(0));
-    cmax = std::max(cmax, e.c0 * s * s * s);
-  }
-  return c.cfl * model.h / (cmax + std::sqrt(v2));
-}
-
-/// Maxima over fluid particles of |v|, |a| and the sound speed: a max-reduction, so the same for
-/// any thread count.
-template <int D>
-StepLimit next_time_step(const Particles<D>& p, const Model<D>& model, const TimeStepControl& c) {
-  if (c.fixed) return {c.dt_fixed, DtLimit::fixed};
+FluidMaxima fluid_maxima(const Particles<D>& p, const Model<D>& model) {
   Real v2 = 0, a2 = 0, cmax = 0;
   const Index n = p.size();
 #pragma omp parallel for schedule(static) reduction(max : v2, a2, cmax)
@@ -57,9 +42,22 @@ StepLimit next_time_step(const Particles<D>& p, const Model<D>& model, const Tim
     const Real s = std::max(p.rho[i] / e.rho0, Real(0));
     cmax = std::max(cmax, e.c0 * s * s * s);  // c = c0 (rho/rho0)^3 for gamma = 7
   }
+  return {v2, a2, cmax};
+}
+
+/// The acoustic limit C_cfl h / (c_max + |v|_max) [s].
+inline Real acoustic_limit(const FluidMaxima& m, Real h, const TimeStepControl& c) noexcept {
+  return c.cfl * h / (m.c + std::sqrt(m.v2));
+}
+
+template <int D>
+StepLimit next_time_step(const Particles<D>& p, const Model<D>& model, const TimeStepControl& c) {
+  if (c.fixed) return {c.dt_fixed, DtLimit::fixed};
+  const FluidMaxima m = fluid_maxima(p, model);
+  const Real a2 = m.a2;
   const Real inf = std::numeric_limits<Real>::infinity();
   const Real nu = model.explicit_kinematic_viscosity();  // implicit phases do not limit dt
-  StepLimit s{c.cfl * model.h / (cmax + std::sqrt(v2)), DtLimit::cfl};
+  StepLimit s{acoustic_limit(m, model.h, c), DtLimit::cfl};
   const Real dtf = a2 > 0 ? c.force * std::sqrt(model.h / std::sqrt(a2)) : inf;
   if (dtf < s.dt) s = {dtf, DtLimit::force};
   const Real dtv = nu > 0 ? c.viscous * model.h * model.h / nu : inf;

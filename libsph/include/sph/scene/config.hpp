@@ -49,12 +49,15 @@ struct NumericsConfig {
   std::string viscosity_operator =
       "morris";                    ///< "morris" (Laplacian of eq. 9) | "strain_rate" (eqs 9-11)
   std::string boundary = "adami";  ///< "adami" (dummy particles) | "dynamic" (DBC)
-  /// "explicit" | "implicit": the viscous term of the hbp phases (and of Newtonian phases whose
-  /// explicit viscous step is below the acoustic one) by backward Euler (docs/theory.md 13)
+  /// "explicit" | "implicit" | "implicit_excess": the viscous term of the hbp phases (and of
+  /// Newtonian phases whose explicit viscous step is below the acoustic one) by backward Euler
+  /// (theory.md 13)
   std::string viscous_integration = "explicit";
   Real viscous_tolerance = 1e-6;     ///< [-] relative residual of the implicit solve, (0, 0.1]
   int viscous_max_iterations = 500;  ///< CG iterations per solve, [1, 100000]
   int viscous_picard_updates = 0;    ///< apparent-viscosity updates per step, [0, 5]
+  /// True if the stiff phases' viscous term may be integrated implicitly (any non-explicit choice).
+  bool implicit_viscosity() const noexcept { return viscous_integration != "explicit"; }
 };
 
 /// [phases.NAME]: a fluid phase with its own equation of state and rheology.

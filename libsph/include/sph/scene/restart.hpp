@@ -61,13 +61,11 @@ void restore_simulation(const io::CheckpointData& d, Sim& sim) {
                                std::to_string(bytes) + " for " + std::to_string(n) + " particles");
     if (bytes) std::memcpy(data, b.data(), bytes);
   });
-  if (d.has("viscous.solves")) {
-    ViscousTotals v;
-    v.solves = d.get<long>("viscous.solves");
-    v.iterations = d.get<long>("viscous.iterations");
-    v.max_iterations = d.get<int>("viscous.max_iterations");
-    sim.restore_viscous_totals(v);
-  }
+  ViscousTotals v;
+  v.solves = d.get<long>("viscous.solves");
+  v.iterations = d.get<long>("viscous.iterations");
+  v.max_iterations = d.get<int>("viscous.max_iterations");
+  sim.restore_viscous_totals(v);
   const auto gates = d.get_vector<std::uint8_t>("clock.gates_removed");
   sim.restore_clock(
       d.get<Real>("clock.time"), d.get<Real>("clock.dt"), d.get<long>("clock.steps"),

@@ -3,6 +3,7 @@
 /// The step reads like the algorithm; every pass is a free function with one job.
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sph/boundary/dummy_particles.hpp>
 #include <sph/integrate/symplectic.hpp>
 #include <sph/integrate/time_step.hpp>
@@ -64,6 +65,9 @@ class Simulation {
     implicit_control_.max_iterations = cfg.numerics.viscous_max_iterations;
     implicit_control_.picard_updates = cfg.numerics.viscous_picard_updates;
     split_ = cfg.numerics.viscous_integration == "implicit_excess";
+    for (std::size_t k = 0; k < model_.eos.size(); ++k)
+      if (model_.is_implicit(static_cast<int>(k)))
+        rho_implicit_ = std::min(rho_implicit_, model_.eos[k].rho0);
     gate_removed_.assign(cfg.gates.size(), false);
     remove_due_gates();
     grid_.update(p_);
@@ -89,19 +93,15 @@ class Simulation {
       wrap();
     });
     compute_rates();
-    if (implicit) {
-      timed(times_.viscous_solve, [&] { solve_viscous(dt); });
-      timed(times_.integrate, [&] {
+    if (implicit) timed(times_.viscous_solve, [&] { solve_viscous(dt); });
+    timed(times_.integrate, [&] {
+      if (implicit)  // the solved particles' new velocities are in p.v already
         correct(p_, dt, wall_rho,
                 [this](Index i) SPH_INLINE { return implicitly_viscous(p_, model_, i); });
-        wrap();
-      });
-    } else {
-      timed(times_.integrate, [&] {
+      else
         correct(p_, dt, wall_rho);
-        wrap();
-      });
-    }
+      wrap();
+    });
     t_ += dt;
     dt_ = dt;
     ++steps_;
@@ -204,11 +204,9 @@ class Simulation {
   /// C_cfl h / (c_max + |v|_max) of the state now (the step cannot exceed it) and rho0 the
   /// lightest implicit phase's. The pair viscosity above it goes to the implicit solve.
   Real carried_viscosity() const {
-    Real rho_min = std::numeric_limits<Real>::infinity();
-    for (std::size_t k = 0; k < model_.eos.size(); ++k)
-      if (model_.is_implicit(static_cast<int>(k))) rho_min = std::min(rho_min, model_.eos[k].rho0);
-    const Real dt_a = control_.fixed ? control_.dt_fixed : acoustic_time_step(p_, model_, control_);
-    return 2 * control_.viscous * model_.h * model_.h * rho_min / dt_a;
+    const Real dt_a = control_.fixed ? control_.dt_fixed
+                                     : acoustic_limit(fluid_maxima(p_, model_), model_.h, control_);
+    return 2 * control_.viscous * model_.h * model_.h * rho_implicit_ / dt_a;
   }
   /// The predictor's viscous term of the implicit particles: the viscous acceleration of the
   /// last solve (zero at the start), so that v* = v + dt/2 (a(n) + a_visc).
@@ -257,6 +255,7 @@ class Simulation {
   ViscousTotals totals_;
   bool split_ = false;  ///< viscous_integration = "implicit_excess"
   Real mu_carry_ = 0;   ///< [Pa s] see carried_viscosity
+  Real rho_implicit_ = std::numeric_limits<Real>::infinity();  ///< lightest implicit rho0
 };
 
 }  // namespace sph

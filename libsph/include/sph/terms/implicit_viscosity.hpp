@@ -42,21 +42,19 @@ namespace sph {
 /// True if particle i takes part in the implicit solve (a fluid particle of an implicit phase).
 template <int D>
 inline bool implicitly_viscous(const Particles<D>& p, const Model<D>& model, Index i) noexcept {
-  return p.kind[i] == Kind::fluid && model.implicit_viscous[p.phase[i]] > 0;
+  return p.kind[i] == Kind::fluid && model.is_implicit(p.phase[i]);
 }
 
-/// The no-slip ratio beta of a fluid particle i and wall j (x_ij = x_i - x_j): the wall particle's
-/// depth behind the wall surface over i's distance in front of it, at least half a spacing (the
-/// floor dummy_wall_state puts on its averaged distance); 1 for a wall particle without a normal,
-/// 0 for dynamic boundary particles (their own velocity is the Dirichlet value).
+/// The no-slip ratio beta of a fluid particle and wall particle j (x_ij = x_i - x_j): the one of
+/// dummy_wall_state with the pair's own distance from the wall surface; 1 for a wall particle
+/// without a normal, 0 for dynamic boundary particles (their own velocity is the Dirichlet value).
 template <int D>
-inline Real no_slip_ratio(const Particles<D>& p, const Model<D>& model, Index j, Real dx,
-                          Real dy) noexcept {
+inline Real pair_no_slip_ratio(const Particles<D>& p, const Model<D>& model, Index j, Real dx,
+                               Real dy) noexcept {
   if (model.boundary == BoundaryMethod::dynamic || !p.has_wall_velocity()) return 0;
   const Vec<D>& n = p.wall_normal[j];
   if (n.squaredNorm() == 0) return 1;
-  const Real d_fluid = dx * n[0] + dy * n[1] - p.wall_depth[j];
-  return p.wall_depth[j] / std::max(d_fluid, Real(0.5) * model.dx);
+  return no_slip_ratio(p.wall_depth[j], dx * n[0] + dy * n[1] - p.wall_depth[j], model.dx);
 }
 
 /// The solver and its scratch: rows, pair coefficients and CG vectors, kept between steps so
@@ -74,6 +72,7 @@ class ImplicitViscosity {
 
  private:
   template <class K>
+  /// The rows and the right-hand side (from vtilde_); false if a row overflowed width_.
   bool assemble(const CellGrid<D>& grid, const Particles<D>& p, const K& W, const Model<D>& model,
                 Real dt, Real mu_carry);
   void apply(const std::vector<Real>& x, std::vector<Real>& y) const;
@@ -135,7 +134,7 @@ bool ImplicitViscosity<D>::assemble(const CellGrid<D>& grid, const Particles<D>&
             // No-slip through the pair's own ghost velocity u_j = v_w - beta (v_i - v_w) (Morris
             // et al. 1997): c_ij (v_i - u_j) = (1 + beta) c_ij (v_i - v_w), so the wall adds to
             // the diagonal only and the system stays symmetric (see the file comment).
-            const Real beta = no_slip_ratio(p, model, j, b.dx[0][k], b.dx[1][k]);
+            const Real beta = pair_no_slip_ratio(p, model, j, b.dx[0][k], b.dx[1][k]);
             const Real aw = (1 + beta) * a;
             diag += aw - a;
             bx += aw * p.v[j][0];
@@ -153,8 +152,8 @@ bool ImplicitViscosity<D>::assemble(const CellGrid<D>& grid, const Particles<D>&
       diag_[r] = mi + diag;
       inv_m_[r] = 1 / mi;
       // Right-hand side: m_i v~_i plus the Dirichlet wall terms.
-      b_[2 * r] = mi * (p.v0[i][0] + dt * p.a[i][0]) + bx;
-      b_[2 * r + 1] = mi * (p.v0[i][1] + dt * p.a[i][1]) + by;
+      b_[2 * r] = mi * vtilde_[2 * r] + bx;
+      b_[2 * r + 1] = mi * vtilde_[2 * r + 1] + by;
     }
   }
   return fits;
@@ -200,6 +199,16 @@ ViscousSolveStats ImplicitViscosity<D>::solve(const CellGrid<D>& grid, Particles
   count_.resize(ns);
   diag_.resize(ns);
   inv_m_.resize(ns);
+  // v~ = v(n) + dt a(*), and the warm start v~ + dt a_visc: the new velocity if the viscous
+  // acceleration of the last solve still holds.
+#pragma omp parallel for schedule(static)
+  for (Index r = 0; r < ns; ++r) {
+    const Index i = rows_[r];
+    for (int d = 0; d < 2; ++d) {
+      vtilde_[2 * r + d] = p.v0[i][d] + dt * p.a[i][d];
+      x_[2 * r + d] = vtilde_[2 * r + d] + dt * p.a_visc[i][d];
+    }
+  }
   // Rows as wide as a full support holds at the initial spacing, with room for compression;
   // widened (and assembled again) if a row overflows.
   if (width_ == 0) {
@@ -213,16 +222,6 @@ ViscousSolveStats ImplicitViscosity<D>::solve(const CellGrid<D>& grid, Particles
     width_ *= 2;
   }
 
-  // v~ = v(n) + dt a(*), and the warm start v~ + dt a_visc: the new velocity if the viscous
-  // acceleration of the last solve still holds.
-#pragma omp parallel for schedule(static)
-  for (Index r = 0; r < ns; ++r) {
-    const Index i = rows_[r];
-    for (int d = 0; d < 2; ++d) {
-      vtilde_[2 * r + d] = p.v0[i][d] + dt * p.a[i][d];
-      x_[2 * r + d] = vtilde_[2 * r + d] + dt * p.a_visc[i][d];
-    }
-  }
   // The reference norm: the right-hand side, mass-weighted.
   Real bb[1];
   fixed_order_sum<1>(ns, partial_, bb, [&](Index r, Real(&acc)[1]) {
