@@ -34,6 +34,7 @@
 #include <thread>
 #include <vector>
 
+#include "convergence/dp_list.hpp"
 #include "convergence/measure.hpp"
 #include "sweep/app_helpers.hpp"
 #include "sweep/subprocess.hpp"
@@ -73,30 +74,6 @@ struct Options {
 
 /// "0.04" for 0.04: the shortest text that reads back as the value.
 std::string shortest(double v) { return fmt::format("{}", v); }
-
-/// The spacings of `--dp`, coarse to fine. Throws std::invalid_argument with the reason.
-std::vector<double> parse_dp_list(const std::string& text) {
-  std::vector<double> dp;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    item.erase(0, item.find_first_not_of(" \t"));
-    item.erase(item.find_last_not_of(" \t") + 1);
-    char* end = nullptr;
-    const double v = std::strtod(item.c_str(), &end);
-    if (item.empty() || end != item.c_str() + item.size() || !std::isfinite(v))
-      throw std::invalid_argument(fmt::format("'{}' is not a number", item));
-    if (!(v > 0)) throw std::invalid_argument(fmt::format("{} m is not a positive spacing", item));
-    dp.push_back(v);
-  }
-  std::sort(dp.begin(), dp.end(), std::greater<>());
-  if (std::adjacent_find(dp.begin(), dp.end()) != dp.end())
-    throw std::invalid_argument("a spacing is given twice");
-  if (dp.size() < 3)
-    throw std::invalid_argument(fmt::format("{} spacing{}: the observed order needs at least 3",
-                                            dp.size(), dp.size() == 1 ? "" : "s"));
-  return dp;
-}
 
 /// A quantity recorded per run: its column in the CSV files and its label with unit.
 struct Column {
@@ -688,7 +665,7 @@ int main(int argc, char** argv) {
 
   std::vector<double> dps;
   try {
-    dps = parse_dp_list(opt.dp_list);
+    dps = convergence::parse_dp_list(opt.dp_list);
   } catch (const std::invalid_argument& e) {
     fmt::print(stderr,
                "convergence: error: --dp '{}': {}; give spacings in m, comma-separated, e.g. "

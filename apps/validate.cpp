@@ -1,7 +1,7 @@
 // validate: run a named validation case, write its data and plots into DIR, and print measured
 // against reference values.
 //   validate CASE --output DIR [--dx M] [--end-time T] [--threads N] [--overwrite] [-q]
-//            [--set key=value ...] [--scene FILE] [--convergence]
+//            [--set key=value ...] [--scene FILE] [--convergence [--dp LIST]]
 // Exit codes: 0 success, 1 usage error (an unknown CASE lists the cases), 2 scene-file error,
 // 3 output-folder error, 4 run failure. The cases: docs/validation.md.
 #include <fmt/core.h>
@@ -10,6 +10,7 @@
 #include <exception>
 #include <sph/scene/run.hpp>
 
+#include "convergence/dp_list.hpp"
 #include "validate/validate_case.hpp"
 
 namespace validate {
@@ -45,7 +46,12 @@ int main(int argc, char** argv) {
                  "override a scene key of every run, e.g. --set numerics.delta=0.05 (repeatable)");
   app.add_option("--scene", opt.scene, "scene file (default: configs/CASE.toml)");
   app.add_flag("--convergence", opt.convergence,
-               "flume_case2: run dp = 3, 2 and 1.5 mm and plot the trap mass against dp");
+               "flume_case2: run dp = 3, 2 and 1.5 mm (or --dp) and plot the trap mass against dp, "
+               "with the observed order and GCI");
+  std::string dp_list;
+  app.add_option("--dp", dp_list,
+                 "flume_case2: the ladder of --convergence [m], comma-separated, at least 3, e.g. "
+                 "0.01,0.007071,0.005 (implies --convergence)");
   app.add_flag("--overwrite", opt.overwrite, "write into a non-empty output folder");
   app.add_flag("--quiet,-q", opt.quiet, "no progress lines");
   try {
@@ -62,13 +68,23 @@ int main(int argc, char** argv) {
     fmt::print(stderr, "validate: error: unknown case '{}'; the cases are:{}\n", name, case_list);
     return sph::exit_code::usage;
   }
+  if (!dp_list.empty()) {
+    opt.convergence = true;
+    try {
+      for (double v : convergence::parse_dp_list(dp_list)) opt.ladder.push_back(v);
+    } catch (const std::invalid_argument& e) {
+      fmt::print(stderr, "validate: error: --dp {}: {}\n", dp_list, e.what());
+      return sph::exit_code::usage;
+    }
+  }
   if (opt.convergence && std::string(c->name) != "flume_case2") {
-    fmt::print(stderr, "validate: error: --convergence applies only to flume_case2\n");
+    fmt::print(stderr, "validate: error: --convergence and --dp apply only to flume_case2\n");
     return sph::exit_code::usage;
   }
   if (opt.convergence && opt.dx > 0) {
     fmt::print(stderr,
-               "validate: error: --convergence runs dp = 3, 2 and 1.5 mm: leave out --dx\n");
+               "validate: error: --convergence runs a ladder of dp (3, 2 and 1.5 mm, or --dp): "
+               "leave out --dx\n");
     return sph::exit_code::usage;
   }
 

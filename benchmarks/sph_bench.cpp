@@ -201,7 +201,7 @@ int main(int argc, char** argv) {
           (after.integrate - before.integrate) * per,
           (after.viscous_solve - before.viscous_solve) * per);
       fmt::print(
-          "  wall time per simulated second {:.1f} s; viscous integration {}, {:.1f} CG "
+          "  wall time per simulated second {:.1f} s; viscous integration {}, {:.1f} BiCGStab "
           "iterations per step\n",
           wall / (sim.time() - t_sim0), viscous, cg_per_step);
     }

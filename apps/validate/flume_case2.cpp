@@ -3,7 +3,9 @@
 // Measured: the arrival time of the water front at the trap (paper: about 2.2 s), the eroded sand
 // mass per metre width in the trap at 7.2 s, M = dx^2 rho_s N_p (the paper's formula), also
 // against time, and the surface and bed profiles at 0.25 ... 1 s; with --convergence for
-// dp = 3, 2 and 1.5 mm.
+// dp = 3, 2 and 1.5 mm (or the ladder of --dp), with the observed order and GCI of the trap mass
+// and the arrival time over the three finest levels.
+#include <sph/diag/convergence.hpp>
 #include <sph/scene/run.hpp>
 
 #include "mobile_bed.hpp"
@@ -24,7 +26,7 @@ std::vector<Scene> scenes(const Options& opt) {
   const std::string path = scene_path(opt, "flume_case2");
   std::vector<Scene> out;
   std::vector<Real> dxs = {-1};
-  if (opt.convergence) dxs = kConvergenceDx;
+  if (opt.convergence) dxs = opt.ladder.empty() ? kConvergenceDx : opt.ladder;
   for (Real dx : dxs) {
     Scene s;
     s.cfg = load_case_scene(path, opt, {}, dx);
@@ -46,7 +48,45 @@ struct Trap {
   Real mass(std::size_t k) const { return dx * dx * rho_s * static_cast<Real>(sand[k]); }
 };
 
+/// The observed order and GCI of one quantity over the three finest runs (dp, value pairs in any
+/// order), as a JSON object and a line for the terminal.
+struct Convergence {
+  std::string json, line;
+};
+Convergence study_of(const std::string& name, const std::string& unit,
+                     std::vector<std::pair<Real, Real>> dp_value) {
+  std::sort(dp_value.begin(), dp_value.end());
+  const auto& v = dp_value;
+  sph::io::JsonObject o;
+  o.set("quantity", name).set("unit", unit);
+  o.set_raw("dp_m", json_numbers({v[0].first, v[1].first, v[2].first}));
+  o.set_raw("values", json_numbers({v[0].second, v[1].second, v[2].second}));
+  if (!std::isfinite(v[0].second) || !std::isfinite(v[1].second) || !std::isfinite(v[2].second)) {
+    o.set("kind", "not_measured").set("explanation", "not measured at every level");
+    return {o.str(), fmt::format("  {}: not measured at every level", name)};
+  }
+  const sph::ConvergenceStudy st = sph::convergence_study(v[0].first, v[1].first, v[2].first,
+                                                          v[0].second, v[1].second, v[2].second);
+  o.set("kind", sph::to_string(st.kind)).set("explanation", sph::explain(st.kind));
+  o.set("observed_order", st.p).set("extrapolated", st.f_ext);
+  o.set("gci_fine", st.gci_fine).set("gci_fine_abs", st.gci_fine_abs);
+  o.set("half_range", st.half_range);
+  std::string line =
+      fmt::format("  {} [{}] at dp = {:.4g}, {:.4g}, {:.4g} mm: {:.4g}, {:.4g}, {:.4g}: {}", name,
+                  unit, v[0].first * 1e3, v[1].first * 1e3, v[2].first * 1e3, v[0].second,
+                  v[1].second, v[2].second, sph::explain(st.kind));
+  if (st.kind == sph::ConvergenceKind::monotone)
+    line += fmt::format(
+        "; order p = {:.2f}, extrapolated {:.4g} {}, fine-level GCI {:.1f}% "
+        "(+/- {:.3g} {})",
+        st.p, st.f_ext, unit, 100 * st.gci_fine, st.gci_fine_abs, unit);
+  else
+    line += fmt::format("; half-range +/- {:.3g} {}", st.half_range, unit);
+  return {o.str(), line};
+}
+
 void run(const Options& opt, const std::vector<Scene>& runs) {
+  std::vector<std::pair<Real, Real>> mass_at_dp, arrival_at_dp;
   std::vector<std::string> items;
   std::vector<std::vector<std::string>> rows;
   sph::io::CsvWriter conv(opt.output + "/convergence.csv",
@@ -86,6 +126,8 @@ void run(const Options& opt, const std::vector<Scene>& runs) {
       }
     const std::size_t last = trap.t.size() - 1;
     const Real ritter_arrival = (kXTrap - spec.x_gate) / (2 * std::sqrt(9.81 * spec.h0));
+    mass_at_dp.emplace_back(trap.dx, trap.mass(last));
+    arrival_at_dp.emplace_back(trap.dx, arrival);
     conv.row({trap.dx, trap.mass(last), static_cast<Real>(trap.sand[last]), arrival, r.run.end_time,
               static_cast<Real>(r.run.particles), r.run.wall_time});
 
@@ -120,11 +162,26 @@ void run(const Options& opt, const std::vector<Scene>& runs) {
   summary.set("trap", "pit x > 2.4 m, below the flume floor y = 0 (floor drop 0.1 m)");
   summary.set("wall_time_s", wall);
   summary.set_raw("runs", nest(json_array(items)));
+  std::vector<Convergence> studies;
+  if (runs.size() >= 3) {
+    // The three finest levels (Celik et al. 2008; sph/diag/convergence.hpp).
+    std::sort(mass_at_dp.begin(), mass_at_dp.end());
+    std::sort(arrival_at_dp.begin(), arrival_at_dp.end());
+    mass_at_dp.resize(3);
+    arrival_at_dp.resize(3);
+    studies.push_back(study_of("trap_mass", "kg/m", mass_at_dp));
+    studies.push_back(study_of("arrival_time", "s", arrival_at_dp));
+    std::vector<std::string> json;
+    for (const auto& c : studies) json.push_back(c.json);
+    summary.set_raw("convergence", nest(json_array(json)));
+  }
   summary.write(opt.output + "/summary.json");
 
   print_table({"dp [mm]", "arrival [s]", "paper [s]", "Ritter [s]", "trap mass [kg/m]",
                "trap particles [-]", "at t [s]", "wall [s]"},
               rows);
+  if (!studies.empty()) fmt::print("convergence over the three finest levels:\n");
+  for (const auto& c : studies) fmt::print("{}\n", c.line);
   plot("flume_case2", opt);
 }
 
@@ -133,7 +190,7 @@ void run(const Options& opt, const std::vector<Scene>& runs) {
 Case flume_case2_case() {
   return {"flume_case2",
           "seed paper case 2: dam break over a 60 mm sand bed with a sediment trap: front "
-          "arrival, eroded mass at 7.2 s (--convergence: dp = 3, 2, 1.5 mm)",
+          "arrival, eroded mass at 7.2 s (--convergence: dp = 3, 2, 1.5 mm or --dp, order and GCI)",
           scenes, run};
 }
 

@@ -28,7 +28,8 @@ struct Options {
   Real end_time = -1;  ///< [s] shorter physical time; < 0: the case's default
   int threads = 0;     ///< OpenMP threads; 0 = OpenMP's default
   bool overwrite = false, quiet = false;
-  bool convergence = false;       ///< flume_case2: run the three resolutions
+  bool convergence = false;       ///< flume_case2: run a ladder of resolutions
+  std::vector<Real> ladder;       ///< [m] flume_case2 --dp: the ladder, coarse to fine
   std::vector<std::string> sets;  ///< --set key=value, passed on to every scene of the case
   std::string command_line;
 };

@@ -107,9 +107,30 @@ TEST_CASE("implicit solve satisfies the backward-Euler Morris equations", "[impl
   REQUIRE(s.converged);
   CHECK(s.unknowns == static_cast<Index>(std::lround(0.2 / 0.01 * 0.1 / 0.01)));
   // Brute force over all pairs: m_i (v_i - v~_i) = dt sum_j c_ij (u_j - v_i), u_j = v_j for fluid
-  // j and the per-pair ghost v_w - beta (v_i - v_w) for a wall.
+  // j and, for a wall, the ghost velocity of the wall pass at the solved velocities, u_w = v_w -
+  // beta (v~_w - v_w): v~_w the Shepard average of the fluid velocities around it, beta = d_w / d~
+  // with d~ the Shepard average of their distances from the wall surface (at least dx/2).
   const auto& W = sim.kernel();
   const Real support = 2 * cfg.h(), eta2 = model.eta2();
+  std::vector<Vec2> ghost(p.size(), Vec2::Zero());
+  for (Index w = 0; w < p.size(); ++w) {
+    if (p.is_fluid(w)) continue;
+    Real sw = 0, sd = 0;
+    Vec2 sv = Vec2::Zero();
+    for (Index f = 0; f < p.size(); ++f) {
+      const Real r = (p.x[f] - p.x[w]).norm();
+      if (!p.is_fluid(f) || r >= support) continue;
+      const Real wf = W.w(r);
+      sw += wf;
+      sv += wf * p.v[f];
+      sd += wf * ((p.x[f] - p.x[w]).dot(p.wall_normal[w]) - p.wall_depth[w]);
+    }
+    if (sw == 0) continue;
+    const Real beta = p.wall_normal[w].squaredNorm() > 0
+                          ? p.wall_depth[w] / std::max(sd / sw, Real(0.5) * cfg.discretisation.dx)
+                          : Real(1);
+    ghost[w] = p.v[w] - beta * (sv / sw - p.v[w]);
+  }
   Real worst = 0, scale = 0;
   for (Index i = 0; i < p.size(); ++i) {
     if (!p.is_fluid(i)) continue;
@@ -123,15 +144,7 @@ TEST_CASE("implicit solve satisfies the backward-Euler Morris equations", "[impl
       const Real mu_ij = pair_viscosity(p.eta[i], wall ? p.eta[i] : p.eta[j]);
       const Real cij = p.m[i] * p.m[j] * mu_ij * -W.grad_factor(std::sqrt(r2)) * r2 /
                        ((r2 + eta2) * p.rho[i] * p.rho[j]);
-      Vec2 u = p.v[j];
-      if (wall) {
-        const Real d = xij.dot(p.wall_normal[j]) - p.wall_depth[j];
-        const Real beta = p.wall_normal[j].squaredNorm() > 0
-                              ? p.wall_depth[j] / std::max(d, Real(0.5) * cfg.discretisation.dx)
-                              : Real(1);
-        u = p.v[j] - beta * (p.v[i] - p.v[j]);
-      }
-      rhs += dt * cij * (u - p.v[i]);
+      rhs += dt * cij * ((wall ? ghost[j] : p.v[j]) - p.v[i]);
     }
     const Vec2 vtilde = p.v0[i] + dt * p.a[i];
     const Vec2 lhs = p.m[i] * (p.v[i] - vtilde);

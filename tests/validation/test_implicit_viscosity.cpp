@@ -38,7 +38,7 @@ TEST_CASE("implicit viscosity: Poiseuille start-up at 10x and 100x the explicit 
       const Real err = poiseuille_error(p, sim.time());
       fmt::print(
           "implicit Poiseuille, dt = {:.0f} x explicit ({:.3g} s): t = {:.2f} s, relative L2 "
-          "error {:.4f}, {} CG iterations in the last step\n",
+          "error {:.4f}, {} BiCGStab iterations in the last step\n",
           factor, dt, sim.time(), err, sim.viscous_solve().iterations);
       if (factor == 10 && t_check == 1.0) CHECK(err < 0.02);
     }
@@ -87,7 +87,7 @@ TEST_CASE("implicit viscosity: Bingham plug independent of the viscosity cap",
       fmt::print(
           "implicit Bingham, m = {:.0e} s, cap {:.0e} mu_p: plug velocity {:.4e} m/s ({:+.2f}% "
           "against the analytic), plug edge {:+.2f} dx from the analytic, L2 {:.4f}; {} steps "
-          "(limit {}), {:.1f} CG iterations per step\n",
+          "(limit {}), {:.1f} BiCGStab iterations per step\n",
           m, cap, r.u_plug, 100 * (r.u_plug / r.u_plug_exact - 1), (r.edge - r.y0) / dx, r.l2,
           run.steps, to_string(run.limit), run.iterations_per_step);
       CHECK(r.u_plug == Approx(r.u_plug_exact).epsilon(0.05));
@@ -140,7 +140,7 @@ TEST_CASE("implicit viscosity: saturated bed at rest with a stiff cap at the aco
   const auto& t = sim.viscous_totals();
   fmt::print(
       "implicit bed at rest, cap 1e5 Pa s, {} s: fastest sand particle {:.3e} m/s ({:.2e} sqrt(g "
-      "H)), surface moved {:.3f} dx; {} steps, {:.1f} CG iterations per step (max {})\n",
+      "H)), surface moved {:.3f} dx; {} steps, {:.1f} BiCGStab iterations per step (max {})\n",
       sim.time(), vmax, vmax / std::sqrt(9.81 * H), disp / dx, sim.steps(),
       static_cast<double>(t.iterations) / t.solves, t.max_iterations);
   CHECK(vmax < 1e-3 * std::sqrt(9.81 * H));

@@ -84,7 +84,7 @@ TEST_CASE("1 and 2 threads give identical sediment states in every field",
       {"bed_at_rest.toml", {}},
       {"zech_dambreak.toml",
        {"discretisation.dx=0.02", "time.start=-0.004", "discretisation.evolving_h=true"}},
-      // The implicit viscous solve: its CG sums are fixed-order (sph/core/fixed_order_sum.hpp).
+      // The implicit viscous solve: its sums are fixed-order (sph/core/fixed_order_sum.hpp).
       {"bed_at_rest.toml",
        {"numerics.viscous_integration=\"implicit\"", "phases.sand.viscosity_cap=1e5"}},
       {"zech_dambreak.toml",

@@ -76,10 +76,12 @@ void dummy_wall_state(const CellGrid<D>& grid, Particles<D>& p, const K& W, cons
         const bool has_normal = n_i.squaredNorm() > 0;
         const Real ratio = has_normal ? no_slip_ratio(d_i, sd / sw, model.dx) : Real(1);
         p.vw[i] = p.v[i] - ratio * (svw / sw - p.v[i]);
+        p.wall_ratio[i] = ratio;
       } else {
         p.p[i] = 0;
         p.rho[i] = eos.rho0;
         p.vw[i] = p.v[i];
+        p.wall_ratio[i] = 0;
       }
     }
   }

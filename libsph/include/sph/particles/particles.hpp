@@ -37,7 +37,10 @@ class Particles {
   std::vector<Vec<D>>
       wall_normal;               ///< unit normal of the wall surface, into the fluid (dummy walls)
   std::vector<Real> wall_depth;  ///< distance of a wall particle behind the wall surface [m]
-  std::vector<Vec<D>> x_ref;     ///< position at the start of the run [m] (wall-motion check)
+  /// The no-slip ratio d_w / d~ of the wall pass [-] (dummy walls; dummy_wall_state): the ghost
+  /// velocity is v_w - wall_ratio (v~ - v_w); the implicit viscous solve uses the same ratio.
+  std::vector<Real> wall_ratio;
+  std::vector<Vec<D>> x_ref;  ///< position at the start of the run [m] (wall-motion check)
   /// Viscous acceleration of the last implicit viscous solve [m/s^2] (implicit viscosity): the
   /// predictor's viscous term and the solver's warm start, so it is state (persistent).
   std::vector<Vec<D>> a_visc;
@@ -68,6 +71,7 @@ class Particles {
     reg_.add("wall_depth", wall_depth, FieldRole::persistent, false);
     wall_normal.resize(size(), Vec<D>::Zero());
     wall_depth.resize(size(), 0);
+    reg_.add("wall_ratio", wall_ratio, FieldRole::scratch, false);
     enable(vw, "vw", vw_on_);
   }
   bool has_stress() const noexcept { return tau_on_; }
@@ -177,7 +181,10 @@ class Particles {
     if (eta_on_) eta.resize(n, 0);
     if (peff_on_) p_eff.resize(n, 0);
     if (h_on_) h.resize(n, 0);
-    if (vw_on_) vw.resize(n, Vec<D>::Zero());
+    if (vw_on_) {
+      vw.resize(n, Vec<D>::Zero());
+      wall_ratio.resize(n, 0);
+    }
   }
   FieldRegistry reg_;
   bool tau_on_ = false, vw_on_ = false, eta_on_ = false, peff_on_ = false, h_on_ = false,

@@ -54,7 +54,7 @@ struct NumericsConfig {
   /// (theory.md 13)
   std::string viscous_integration = "explicit";
   Real viscous_tolerance = 1e-6;     ///< [-] relative residual of the implicit solve, (0, 0.1]
-  int viscous_max_iterations = 500;  ///< CG iterations per solve, [1, 100000]
+  int viscous_max_iterations = 500;  ///< BiCGStab iterations per solve, [1, 100000]
   int viscous_picard_updates = 0;    ///< apparent-viscosity updates per step, [0, 5]
   /// True if the stiff phases' viscous term may be integrated implicitly (any non-explicit choice).
   bool implicit_viscosity() const noexcept { return viscous_integration != "explicit"; }
