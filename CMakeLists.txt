@@ -19,14 +19,6 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(tomlplusplus REQUIRED)
 find_package(fmt REQUIRED)
 
-# Version and git hash are baked into run.json of every run.
-execute_process(COMMAND git rev-parse --short=12 HEAD
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE SPH_GIT_HASH
-  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT SPH_GIT_HASH)
-  set(SPH_GIT_HASH "unknown")
-endif()
-
 add_subdirectory(libsph)
 if(SPH_BUILD_APPS)
   find_package(CLI11 REQUIRED)

@@ -20,7 +20,17 @@ target_compile_features(sph PUBLIC cxx_std_20)
 target_link_libraries(sph
   PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
   PRIVATE tomlplusplus::tomlplusplus fmt::fmt hdf5::hdf5)
-target_compile_definitions(sph PRIVATE SPH_VERSION="${PROJECT_VERSION}" SPH_GIT_HASH="${SPH_GIT_HASH}")
+# Version and git hash go into run.json of every run; the hash is read at every build
+# (cmake/sph_git_hash.cmake), not once at configure time.
+set(SPH_GIT_HASH_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/sph_git_hash.h)
+add_custom_target(sph_git_hash
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${SPH_GIT_HASH_HEADER}
+          -P ${PROJECT_SOURCE_DIR}/cmake/sph_git_hash.cmake
+  BYPRODUCTS ${SPH_GIT_HASH_HEADER}
+  COMMENT "libsph: git hash of the source tree")
+add_dependencies(sph sph_git_hash)
+target_include_directories(sph PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_compile_definitions(sph PRIVATE SPH_VERSION="${PROJECT_VERSION}")
 # -Wno-restrict: GCC 12 false positive on std::string concatenation (GCC bug 105329).
 target_compile_options(sph PRIVATE -Wall -Wextra $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 # The pair loops are header templates compiled in the user's translation unit. Without errno

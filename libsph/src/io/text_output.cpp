@@ -15,6 +15,9 @@
 #ifndef SPH_VERSION
 #define SPH_VERSION "0.0.0"
 #endif
+#if __has_include("sph_git_hash.h")
+#include "sph_git_hash.h"  // generated at every build (cmake/sph_git_hash.cmake)
+#endif
 #ifndef SPH_GIT_HASH
 #define SPH_GIT_HASH "unknown"
 #endif
