@@ -25,6 +25,13 @@ endforeach()
 
 if(SPH_BUILD_APPS)
   add_subdirectory(cli)
+  # Bit-identity: the reference cases' outputs against stored checksums (tests/regression/).
+  foreach(case dam_break zech bridge)
+    set(name "regression: ${case} outputs byte-identical to tests/regression/checksums.sha256")
+    add_test(NAME "${name}" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/bit_identical.sh
+      $<TARGET_FILE_DIR:sph_run> ${case} ${CMAKE_CURRENT_BINARY_DIR}/regression_${case})
+    set_tests_properties("${name}" PROPERTIES LABELS regression TIMEOUT 400)
+  endforeach()
 endif()
 add_subdirectory(consumer_test)
 
