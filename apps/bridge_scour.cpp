@@ -26,11 +26,10 @@
 #include <sph/diag/wall_force.hpp>
 #include <sph/io/text_output.hpp>
 #include <sph/kernels/kernels.hpp>
-#include <sph/scene/restart.hpp>
+#include <sph/scene/driver.hpp>
 #include <sph/scene/run.hpp>
 #include <sph/scene/run_folder.hpp>
 #include <sph/scene/simulation.hpp>
-#include <sph/scene/step_checks.hpp>
 
 #ifndef SPH_SOURCE_DIR
 #define SPH_SOURCE_DIR "."
@@ -131,10 +130,6 @@ int run(const sph::SceneConfig& cfg, const Options& opt, const K& kernel) {
   const Real dx = cfg.discretisation.dx;
   sph::Simulation<2, K> sim(cfg, kernel);
   auto& p = sim.particles();
-  p.enable_reference_position();  // the [checks] wall check
-  Index fluid0 = 0;
-  for (Index i = 0; i < p.size(); ++i) fluid0 += p.is_fluid(i);
-  sph::StepChecks checks(cfg, opt.output, "bridge_scour");
   const std::int32_t deck = sph::wall_group(cfg, 1);
   Index n0 = p.size();
   std::vector<Real> scratch;
@@ -176,10 +171,6 @@ int run(const sph::SceneConfig& cfg, const Options& opt, const K& kernel) {
                                               "mass_sand_kg_per_m"};
   const std::string hist_path = opt.output + "/scour_history.csv";
   std::unique_ptr<sph::io::CsvWriter> hist;
-  std::unique_ptr<sph::RunFolder> folder;
-  long k = 0;       // diagnostic samples begun
-  Real t_next = 0;  // [s] end of the current sampling interval
-  bool in_interval = false;
 
   const auto write_deck_field = [&](Real t) {
     sph::io::CsvWriter f(opt.output + fmt::format("/deck_field_t{}.csv", t),
@@ -230,20 +221,16 @@ int run(const sph::SceneConfig& cfg, const Options& opt, const K& kernel) {
       }
   };
 
-  // Checkpoints: the particles and the run folder (as sph_run) and the time-averaged diagnostics,
-  // the history and the sampling position, so a resumed run continues every output bit for bit.
-  const std::string ck_dir = opt.output + "/checkpoints";
-  const auto checkpoint = [&] {
-    sph::io::CheckpointData d;
-    sph::save_simulation(d, sim);
-    sph::save_run_folder(d, folder->state());
+  // Checkpoints: the driver's (particles, run folder, sampling position) and the time-averaged
+  // diagnostics and the history, so a resumed run continues every output bit for bit.
+  using Sim = sph::Simulation<2, K>;
+  sph::Observer<Sim> obs;
+  obs.sample = [&](Sim&) { sample(); };
+  obs.save = [&](sph::io::CheckpointData& d) {
     d.put("bridge.n0", n0);
     d.put("bridge.m_water0", m_water0);
     d.put("bridge.m_sand0", m_sand0);
     d.put("bridge.y0", y0);
-    d.put("bridge.k", k);
-    d.put("bridge.t_next", t_next);
-    d.put("bridge.in_interval", static_cast<std::uint8_t>(in_interval));
     d.put_vector("bridge.history", history);
     std::vector<Real> flat;
     for (const auto& pr : profiles) flat.insert(flat.end(), pr.begin(), pr.end());
@@ -254,19 +241,12 @@ int run(const sph::SceneConfig& cfg, const Options& opt, const K& kernel) {
     d.put_vector("bridge.shear_avg", flat);
     d.put_vector("bridge.shear_samples", shear_samples);
     d.put("bridge.history_bytes", hist->bytes());
-    return sph::write_run_checkpoint(ck_dir, sim.steps(), d, cfg.checkpoint.keep);
   };
-  if (opt.resume) {
-    const auto d = sph::newest_valid_checkpoint(ck_dir, "bridge_scour");
-    sph::restore_simulation(d, sim);
-    const sph::RunFolderState st = sph::load_run_folder(d);
+  obs.restore = [&](const sph::io::CheckpointData& d) {
     n0 = d.get<Index>("bridge.n0");
     m_water0 = d.get<Real>("bridge.m_water0");
     m_sand0 = d.get<Real>("bridge.m_sand0");
     y0 = d.get<Real>("bridge.y0");
-    k = d.get<long>("bridge.k");
-    t_next = d.get<Real>("bridge.t_next");
-    in_interval = d.get<std::uint8_t>("bridge.in_interval") != 0;
     history = d.get_vector<Sample>("bridge.history");
     const auto np = d.get<std::size_t>("bridge.profiles");
     const auto flat = d.get_vector<Real>("bridge.profiles_flat");
@@ -280,72 +260,31 @@ int run(const sph::SceneConfig& cfg, const Options& opt, const K& kernel) {
     for (std::size_t r = 0; r < shear_avg.size(); ++r)
       std::copy_n(avg.begin() + static_cast<long>(r * shear_n), shear_n, shear_avg[r].begin());
     shear_samples = d.get_vector<int>("bridge.shear_samples");
-    folder = std::make_unique<sph::RunFolder>(cfg, opt.output, opt.command_line, p.size(), &st);
-    folder->reindex_snapshots(p);
     hist = std::make_unique<sph::io::CsvWriter>(hist_path, hist_cols,
                                                 d.get<long>("bridge.history_bytes"));
-    fmt::print("bridge_scour: resumed from {} (step {}, t = {:.9g} s)\n", d.source, sim.steps(),
-               sim.time());
-  } else {
-    folder = std::make_unique<sph::RunFolder>(cfg, opt.output, opt.command_line, p.size());
-    hist = std::make_unique<sph::io::CsvWriter>(hist_path, hist_cols);
-    folder->record(sph::step_state(sim), p);
-    sample();
-  }
-  sph::ProgressLine progress(sim.time(), cfg.time.end, cfg.time.progress_interval, !opt.quiet,
-                             "bridge_scour: ");
-  const Real t_end = cfg.time.end, eps = 1e-9;
-  const Real ck_every = cfg.checkpoint.interval;
-  Real next_ck = ck_every > 0 ? sim.time() + ck_every : std::numeric_limits<Real>::infinity();
-  auto last_ck_wall = clock::now();
-  bool stopped = false;
-  while (sim.time() < t_end - eps && !stopped) {
-    if (!in_interval) {
-      t_next = std::min(t_end, cfg.time.start + static_cast<Real>(++k) * opt.sample);
-      for (Real t : report)
-        if (t > sim.time() + eps && t < t_next - eps) t_next = t;  // stop exactly at reports
-      in_interval = true;
-    }
-    while (sim.time() < t_next - eps) {
-      if (opt.max_steps >= 0 && sim.steps() >= opt.max_steps) {
-        stopped = true;
-        break;
-      }
-      sim.step(t_next);
-      checks.after_step(p, sim.model(), sph::step_state(sim), sim.last_limit_dt(), *folder, fluid0);
-      folder->record(sph::step_state(sim), p);
-      progress.update(sph::step_state(sim));
-      if (stop_requested) {
-        stopped = true;
-        break;
-      }
-    }
-    if (stopped) break;
-    sample();
-    in_interval = false;
-    const double since = std::chrono::duration<double>(clock::now() - last_ck_wall).count();
-    if (sim.time() >= next_ck - eps ||
-        (cfg.checkpoint.wall_interval > 0 && since >= cfg.checkpoint.wall_interval)) {
-      checkpoint();
-      last_ck_wall = clock::now();
-      while (next_ck <= sim.time() + eps) next_ck += ck_every;
-    }
-  }
-  if (stopped) {
-    const std::string path = checkpoint();
-    folder->update_record([&](sph::io::JsonObject& j) {
-      j.set("stopped_at_step", sim.steps()).set("end_time_s", sim.time());
-    });
+  };
+  if (!opt.resume) hist = std::make_unique<sph::io::CsvWriter>(hist_path, hist_cols);
+  sph::DriveOptions dopt;
+  dopt.program = "bridge_scour";
+  dopt.output_dir = opt.output;
+  dopt.command_line = opt.command_line;
+  dopt.resume = opt.resume;
+  dopt.max_steps = opt.max_steps;
+  dopt.stop = &stop_requested;
+  dopt.progress = !opt.quiet;
+  dopt.progress_label = "bridge_scour: ";
+  dopt.sample_interval = opt.sample;
+  dopt.exact_times = report;      // the samples land exactly on the reporting times
+  dopt.final_checkpoint = false;  // the report grid is fixed by time.end: no run to extend
+  const sph::RunSummary run = sph::drive(sim, cfg, dopt, {obs});
+  if (run.stopped) {
     fmt::print(stderr,
                "bridge_scour: stopped at step {}, t = {:.9g} s ({}); checkpoint {}; continue "
                "with --resume\n",
-               sim.steps(), sim.time(), stop_requested ? "signal" : "--max-steps", path);
+               run.steps, run.end_time, stop_requested ? "signal" : "--max-steps", run.checkpoint);
     return sph::exit_code::stopped;
   }
   const double wall = std::chrono::duration<double>(clock::now() - t_wall0).count();
-  folder->finish(sph::step_state(sim), p, [&](sph::io::JsonObject& j) {
-    j.set("wall_time_s", wall).set("steps", sim.steps());
-  });
 
   // profiles.csv: bed surface and scour depth at each reporting time.
   {

@@ -8,8 +8,11 @@
 
 #include <CLI/CLI.hpp>
 #include <csignal>
+#include <cstdlib>
 #include <exception>
+#include <limits>
 #include <sph/io/text_output.hpp>
+#include <sph/scene/driver.hpp>
 #include <sph/scene/run.hpp>
 
 namespace {
@@ -17,6 +20,33 @@ namespace {
 volatile std::sig_atomic_t stop_requested = 0;
 
 extern "C" void request_stop(int) { stop_requested = 1; }
+
+/// Fault injection for the command-line tests (tests/cli/test_failures.sh), through the driver's
+/// after-step hook: SPH_TEST_INJECT=nan@STEP, speed@STEP or push_wall@STEP puts, after STEP, a NaN
+/// in the velocity of the first fluid particle, 1e8 m/s for it (the next dt collapses), or moves
+/// the first wall particle down by 3 dx.
+std::function<void(sph::Particles<2>&, long)> fault_injection(sph::Real dx) {
+  const char* e = std::getenv("SPH_TEST_INJECT");
+  if (!e) return {};
+  const std::string s(e);
+  const auto at = s.find('@');
+  if (at == std::string::npos) return {};
+  const std::string what = s.substr(0, at);
+  const long step = std::atol(s.c_str() + at + 1);
+  return [what, step, dx](sph::Particles<2>& p, long now) {
+    if (now != step) return;
+    for (sph::Index i = 0; i < p.size(); ++i) {
+      if ((what == "nan" || what == "speed") && p.is_fluid(i)) {
+        p.v[i][0] = what == "nan" ? std::numeric_limits<sph::Real>::quiet_NaN() : sph::Real(1e8);
+        return;
+      }
+      if (what == "push_wall" && !p.is_fluid(i)) {
+        p.x[i][1] -= 3 * dx;
+        return;
+      }
+    }
+  };
+}
 
 std::string bytes_text(double b) {
   if (b < 1e6) return fmt::format("{:.0f} kB", b / 1e3);
@@ -96,7 +126,9 @@ int main(int argc, char** argv) {
     }
     return ec::done;
   }
-  sph::RunOptions opt;
+  sph::DriveOptions opt;
+  opt.program = "sph_run";
+  opt.after_step = fault_injection(cfg.discretisation.dx);
   opt.output_dir = resume.empty() ? output : resume;
   opt.overwrite = overwrite;
   opt.resume = !resume.empty();

@@ -2,13 +2,12 @@
 #include <omp.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <sph/kernels/kernels.hpp>
+#include <sph/scene/driver.hpp>
 #include <sph/scene/run.hpp>
 #include <sph/scene/simulation.hpp>
-#include <sph/scene/step_checks.hpp>
 
 #include "validate_case.hpp"
 
@@ -50,44 +49,27 @@ namespace {
 template <class K>
 RunResult run_with(const Scene& scene, const Options& opt, const std::string& dir, Real interval,
                    const Sampler& sample, const std::function<bool()>& done, const K& kernel) {
-  using clock = std::chrono::steady_clock;
-  const auto t0 = clock::now();
-  const sph::SceneConfig& cfg = scene.cfg;
-  sph::Simulation<2, K> sim(cfg, kernel);
-  auto& p = sim.particles();
-  p.enable_reference_position();  // the [checks] wall check
-  Index fluid0 = 0;
-  for (Index i = 0; i < p.size(); ++i) fluid0 += p.is_fluid(i);
-  sph::RunFolder folder(cfg, dir, opt.command_line, p.size());
-  sph::StepChecks checks(cfg, dir, "validate");
-  sph::ProgressLine progress(cfg.time.start, cfg.time.end, cfg.time.progress_interval, !opt.quiet,
-                             scene.label.empty() ? "" : scene.label + ": ", true);
-  const Real t_end = cfg.time.end;
-  const Real eps = 1e-12 * std::max(Real(1), std::abs(t_end));
-  folder.record(sph::step_state(sim), p);
-  sample(sim.time(), p);
-  long k = 0;
-  while (sim.time() < t_end - eps) {
-    const Real t_next = std::min(t_end, cfg.time.start + static_cast<Real>(++k) * interval);
-    while (sim.time() < t_next - eps) {
-      sim.step(t_next);
-      checks.after_step(p, sim.model(), sph::step_state(sim), sim.last_limit_dt(), folder, fluid0);
-      folder.record(sph::step_state(sim), p);
-      progress.update(sph::step_state(sim));
-    }
-    sample(sim.time(), p);
-    if (done && done()) break;
-  }
+  using Sim = sph::Simulation<2, K>;
+  Sim sim(scene.cfg, kernel);
+  sph::DriveOptions d;
+  d.program = "validate";
+  d.output_dir = dir;
+  d.command_line = opt.command_line;
+  d.progress = !opt.quiet;
+  d.progress_label = scene.label.empty() ? "" : scene.label + ": ";
+  d.progress_wall_time = true;
+  d.sample_interval = interval;
+  d.checkpoints = false;  // a case is minutes long; its measurements are not checkpointed
+  sph::Observer<Sim> o;
+  o.sample = [&](Sim& s) { sample(s.time(), s.particles()); };
+  if (done) o.done = [&](const Sim&) { return done(); };
+  const sph::RunSummary s = sph::drive(sim, scene.cfg, d, {o});
   RunResult r;
-  r.steps = sim.steps();
-  r.particles = p.size();
-  r.end_time = sim.time();
-  folder.finish(sph::step_state(sim), p, [&](sph::io::JsonObject& run) {
-    r.wall_time = std::chrono::duration<double>(clock::now() - t0).count();
-    r.snapshots = folder.snapshots();
-    run.set("wall_time_s", r.wall_time).set("steps", r.steps);
-    run.set("end_time_s", r.end_time).set("snapshots", r.snapshots);
-  });
+  r.steps = s.steps;
+  r.particles = s.particles;
+  r.end_time = s.end_time;
+  r.wall_time = s.wall_time;
+  r.snapshots = s.snapshots;
   return r;
 }
 

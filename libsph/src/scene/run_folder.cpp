@@ -133,14 +133,14 @@ void RunFolder::snapshot(const StepState& s, const Particles<2>& p) {
   xdmf_->add(name, s.time, p.size(), views);
 }
 
-void RunFolder::record(const StepState& s, const Particles<2>& p) {
+bool RunFolder::record(const StepState& s, const Particles<2>& p) {
   if (!started_) {  // the initial state: a snapshot and a row, then the cadences start
     started_ = true;
     snapshot(s, p);
     row(s, p);
     next_out_ = cfg_.time.start + cfg_.time.output_interval;
     next_row_ = cfg_.time.start + cfg_.time.timeseries_interval;
-    return;
+    return true;
   }
   if (s.time >= next_row_ - 1e-12) {  // timeseries_interval = 0: every step
     row(s, p);
@@ -151,7 +151,9 @@ void RunFolder::record(const StepState& s, const Particles<2>& p) {
   if (s.time >= next_out_ - 1e-12) {
     snapshot(s, p);
     while (next_out_ <= s.time + 1e-12) next_out_ += cfg_.time.output_interval;
+    return true;
   }
+  return false;
 }
 
 void RunFolder::finish(const StepState& s, const Particles<2>& p,

@@ -82,10 +82,14 @@ struct RunSummary {
   long resumed_from = -1;  ///< the step of the checkpoint resumed from (-1: a fresh run)
 };
 
+struct DriveOptions;  // sph/scene/driver.hpp
+
 /// Runs the scene; throws ConfigError for a bad scene (before anything is written),
 /// NumericalFailure for a numerical failure and std::runtime_error for I/O failures. Checkpoints
 /// go to output_dir/checkpoints/ ([checkpoint] in docs/config.md).
 RunSummary run_scene(const SceneConfig& cfg, const RunOptions& opt);
+/// The same, with the driver's options (its program name, an after-step hook, ...).
+RunSummary run_scene(const SceneConfig& cfg, const DriveOptions& opt);
 
 /// Refuses a non-empty output folder unless overwrite; creates it. Throws std::runtime_error.
 void prepare_output_dir(const std::string& dir, bool overwrite);

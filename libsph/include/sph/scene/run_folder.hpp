@@ -77,7 +77,8 @@ class RunFolder {
   RunFolder(const RunFolder&) = delete;
   RunFolder& operator=(const RunFolder&) = delete;
 
-  void record(const StepState& s, const Particles<2>& p);
+  /// Returns true if it wrote a snapshot (snapshots() - 1 is its index).
+  bool record(const StepState& s, const Particles<2>& p);
   /// Writes the final snapshot (if not on disk yet), sets `completed = true` in run.json, lets
   /// `add` add its keys (wall time, steps, ...; snapshots() counts the final one) and writes it.
   void finish(const StepState& s, const Particles<2>& p,

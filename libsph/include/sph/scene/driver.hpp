@@ -1,0 +1,217 @@
+#pragma once
+/// The run driver: steps a Simulation to time.end and writes its run folder (snapshots, XDMF,
+/// timeseries.csv, run.json), with the numerical checks after every step, the progress line,
+/// checkpoints, --resume, --max-steps and a stop on signal. Every app is a client: sph_run
+/// (run_scene) as it is, bridge_scour and validate with their measurements as observers, called at
+/// exact sample times, after each snapshot and at each checkpoint (to save and restore their own
+/// state, so that a resumed run continues their outputs bit for bit).
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <sph/io/checkpoint.hpp>
+#include <sph/scene/restart.hpp>
+#include <sph/scene/run.hpp>
+#include <sph/scene/run_folder.hpp>
+#include <sph/scene/step_checks.hpp>
+#include <string>
+#include <vector>
+
+namespace sph {
+
+/// What a client of the driver measures. Every hook is optional.
+template <class Sim>
+struct Observer {
+  /// At time.start of a fresh run and at every sample time, exactly (the step is clipped to it).
+  std::function<void(Sim&)> sample;
+  /// After each sample: true ends the run there, as completed (a case run to rest).
+  std::function<bool(const Sim&)> done;
+  /// After each snapshot the run folder writes, with its index (snapshot_NNNNNN.h5).
+  std::function<void(const Sim&, int snapshot)> output;
+  /// Its state into each checkpoint (records under its own prefix) ...
+  std::function<void(io::CheckpointData&)> save;
+  /// ... and back on --resume, before the run continues.
+  std::function<void(const io::CheckpointData&)> restore;
+};
+
+/// The driver's options: a run's (RunOptions: folder, resume, max_steps, stop, progress) and
+/// the sampling and checkpoint choices of the client.
+struct DriveOptions : RunOptions {
+  std::string program = "libsph";   ///< names its messages ("sph_run: resumed from ...")
+  std::string progress_label;       ///< starts the progress line
+  bool progress_wall_time = false;  ///< the progress line shows the wall time so far
+  /// [s] samples at time.start + k * sample_interval (0: only at time.end).
+  Real sample_interval = 0;
+  std::vector<Real> exact_times;  ///< [s] further sample times (a report's times)
+  bool checkpoints = true;        ///< the scene's [checkpoint] cadence (a stop always writes one)
+  bool final_checkpoint = true;   ///< with checkpoints: one at time.end (a run to extend)
+  /// After each step, before the checks (fault injection in the command-line tests).
+  std::function<void(Particles<2>&, long step)> after_step;
+};
+
+/// Runs `sim` (built from `cfg`, not yet stepped) to cfg.time.end, or to the first sample at
+/// which an observer is done, writing into opt.output_dir (prepare_output_dir or
+/// check_resume_dir first). Throws NumericalFailure and std::runtime_error as run_scene does.
+template <class Sim>
+RunSummary drive(Sim& sim, const SceneConfig& cfg, const DriveOptions& opt,
+                 const std::vector<Observer<Sim>>& observers = {}) {
+  using clock = std::chrono::steady_clock;
+  const auto t_wall0 = clock::now();
+  auto& p = sim.particles();
+  p.enable_reference_position();  // the [checks] wall check
+  const std::filesystem::path dir(opt.output_dir);
+  const std::string ck_dir = (dir / "checkpoints").string();
+  const Real t_end = cfg.time.end;
+  const Real eps = 1e-9 * std::max(Real(1), std::abs(t_end));
+  Index fluid0 = 0;
+  for (Index i = 0; i < p.size(); ++i) fluid0 += p.is_fluid(i);
+  long sample_k = 0;  // samples taken on the grid time.start + k * sample_interval
+  Real t_next = 0;    // [s] the end of the current sampling interval
+  bool in_interval = false;
+  // The next grid sample, or an exact time before it, or time.end: from the current time and
+  // time.end, so that a resumed run with a later time.end samples on.
+  const auto grid_time = [&] {
+    return opt.sample_interval > 0
+               ? cfg.time.start + static_cast<Real>(sample_k + 1) * opt.sample_interval
+               : std::numeric_limits<Real>::infinity();
+  };
+  const auto interval_end = [&] {
+    Real t = std::min(t_end, grid_time());
+    for (Real x : opt.exact_times)
+      if (x > sim.time() + eps && x < t - eps) t = x;
+    return t;
+  };
+
+  RunSummary s;
+  std::unique_ptr<RunFolder> folder;
+  const auto record = [&] {
+    if (!folder->record(step_state(sim), p)) return;
+    for (const auto& o : observers)
+      if (o.output) o.output(sim, folder->snapshots() - 1);
+  };
+  if (opt.resume) {
+    const auto d = newest_valid_checkpoint(ck_dir, opt.program);
+    restore_simulation(d, sim);
+    const RunFolderState st = load_run_folder(d);
+    fluid0 = d.get<Index>("run.initial_fluid");
+    if (d.has("run.sample")) {
+      sample_k = d.get<long>("run.sample");
+      in_interval = d.get<std::uint8_t>("run.in_interval") != 0;
+      if (in_interval) t_next = interval_end();
+    }
+    for (const auto& o : observers)
+      if (o.restore) o.restore(d);
+    folder = std::make_unique<RunFolder>(cfg, opt.output_dir, opt.command_line, p.size(), &st);
+    folder->reindex_snapshots(p);
+    s.resumed_from = sim.steps();
+    std::printf("%s: resumed from %s (step %ld, t = %.9g s)\n", opt.program.c_str(),
+                d.source.c_str(), sim.steps(), static_cast<double>(sim.time()));
+  } else {
+    folder = std::make_unique<RunFolder>(cfg, opt.output_dir, opt.command_line, p.size());
+    record();
+    for (const auto& o : observers)
+      if (o.sample) o.sample(sim);
+  }
+  const auto write_checkpoint = [&] {
+    io::CheckpointData d;
+    save_simulation(d, sim);
+    save_run_folder(d, folder->state());
+    d.put("run.initial_fluid", fluid0);
+    d.put("run.sample", sample_k);
+    d.put("run.in_interval", static_cast<std::uint8_t>(in_interval));
+    for (const auto& o : observers)
+      if (o.save) o.save(d);
+    s.checkpoint = write_run_checkpoint(ck_dir, sim.steps(), d, cfg.checkpoint.keep);
+  };
+  // Checkpoints by simulated time at the multiples of the interval, and by wall time.
+  const Real every = opt.checkpoints ? cfg.checkpoint.interval : 0;
+  const double wall_every = opt.checkpoints ? cfg.checkpoint.wall_interval : 0;
+  Real next_ck = std::numeric_limits<Real>::infinity();
+  if (every > 0)
+    next_ck =
+        cfg.time.start + (std::floor((sim.time() - cfg.time.start) / every + 1e-9) + 1) * every;
+  auto last_ck_wall = clock::now();
+
+  StepChecks checks(cfg, opt.output_dir, opt.program);
+  ProgressLine progress(sim.time(), t_end, cfg.time.progress_interval, opt.progress,
+                        opt.progress_label, opt.progress_wall_time);
+  const auto t_loop0 = clock::now();
+  long particle_steps = 0;
+  while (sim.time() < t_end - eps) {
+    if (!in_interval) {  // the next sample time
+      t_next = interval_end();
+      in_interval = true;
+    }
+    if (sim.time() < t_next - eps) {
+      if (opt.max_steps >= 0 && sim.steps() >= opt.max_steps) {
+        s.stopped = true;
+        break;
+      }
+      sim.step(t_next);
+      particle_steps += 2 * static_cast<long>(p.size());  // two force evaluations per step
+      if (opt.after_step) opt.after_step(p, sim.steps());
+      checks.after_step(p, sim.model(), step_state(sim), sim.last_limit_dt(), *folder, fluid0);
+      record();
+      progress.update(step_state(sim));
+      if (opt.stop && *opt.stop) {
+        s.stopped = true;
+        break;
+      }
+    }
+    bool done = false;
+    if (sim.time() >= t_next - eps) {
+      in_interval = false;
+      if (sim.time() >= grid_time() - eps) ++sample_k;
+      for (const auto& o : observers)
+        if (o.sample) o.sample(sim);
+      for (const auto& o : observers) done = done || (o.done && o.done(sim));
+    }
+    const double since = std::chrono::duration<double>(clock::now() - last_ck_wall).count();
+    if (sim.time() >= next_ck - eps || (wall_every > 0 && since >= wall_every)) {
+      write_checkpoint();
+      last_ck_wall = clock::now();
+      while (next_ck <= sim.time() + eps) next_ck += every;
+    }
+    if (done) break;
+  }
+  s.steps = sim.steps();
+  s.particles = p.size();
+  s.end_time = sim.time();
+  s.threads = omp_get_max_threads();
+  s.removed = folder->removals().total();
+  const double loop = std::chrono::duration<double>(clock::now() - t_loop0).count();
+  s.particle_steps_per_second = loop > 0 ? particle_steps / loop : 0;
+  if (s.stopped) {
+    write_checkpoint();
+    folder->update_record([&](io::JsonObject& run) {
+      run.set("stopped_at_step", s.steps).set("end_time_s", s.end_time);
+      run.set("checkpoint", std::filesystem::relative(s.checkpoint, dir).string());
+    });
+    s.snapshots = folder->snapshots();
+    s.wall_time = std::chrono::duration<double>(clock::now() - t_wall0).count();
+    return s;
+  }
+  const int before = folder->snapshots();
+  folder->finish(step_state(sim), p, [&](io::JsonObject& run) {
+    s.wall_time = std::chrono::duration<double>(clock::now() - t_wall0).count();
+    s.snapshots = folder->snapshots();
+    run.set("wall_time_s", s.wall_time).set("steps", s.steps);
+    run.set("end_time_s", s.end_time).set("snapshots", s.snapshots);
+    run.set("particle_steps_per_second", s.particle_steps_per_second);
+    run.set("checks_wall_time_s", checks.wall_time());
+    if (cfg.checks.outside == "remove") run.set("removed_particles", s.removed);
+  });
+  if (folder->snapshots() > before)  // the final state
+    for (const auto& o : observers)
+      if (o.output) o.output(sim, before);
+  if (opt.final_checkpoint && (every > 0 || wall_every > 0)) write_checkpoint();
+  return s;
+}
+
+}  // namespace sph

@@ -1,0 +1,150 @@
+// The run driver (sph/scene/driver.hpp): observers sampled at exact times, told of each snapshot,
+// ending a run early; a run stopped by --max-steps and resumed gives its observers the same
+// samples, bit for bit, as the uninterrupted run.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <sph/kernels/kernels.hpp>
+#include <sph/scene/driver.hpp>
+#include <sph/scene/simulation.hpp>
+#include <vector>
+
+using namespace sph;
+
+namespace {
+
+const char* column = R"(
+[domain]
+min = [-0.1, -0.1]
+max = [1.1, 0.6]
+[time]
+end = 0.1
+output_interval = 0.02
+progress_interval = 1e9
+[checkpoint]
+wall_interval = 0
+[discretisation]
+dx = 0.02
+[phases.water]
+c0 = 15.0
+[[blocks]]
+phase = "water"
+min = [0.0, 0.0]
+max = [0.2, 0.4]
+[[walls]]
+shape = "tank"
+min = [0.0, 0.0]
+max = [1.0, 0.5]
+)";
+
+using Sim = Simulation<2, CubicSpline<2>>;
+
+std::string fresh_dir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("sph_test_driver_" + name);
+  std::filesystem::remove_all(dir);
+  prepare_output_dir(dir.string(), false);
+  return dir.string();
+}
+
+/// What a measuring client keeps: the sample times and the sum of |v| over fluid particles at
+/// each, saved into and restored from the checkpoint.
+struct Recorder {
+  std::vector<Real> times, speed_sums;
+  Observer<Sim> observer() {
+    Observer<Sim> o;
+    o.sample = [this](Sim& sim) {
+      const auto& p = sim.particles();
+      Real sum = 0;
+      for (Index i = 0; i < p.size(); ++i)
+        if (p.is_fluid(i)) sum += std::hypot(p.v[i][0], p.v[i][1]);
+      times.push_back(sim.time());
+      speed_sums.push_back(sum);
+    };
+    o.save = [this](io::CheckpointData& d) {
+      d.put_vector("test.times", times);
+      d.put_vector("test.speed_sums", speed_sums);
+    };
+    o.restore = [this](const io::CheckpointData& d) {
+      times = d.get_vector<Real>("test.times");
+      speed_sums = d.get_vector<Real>("test.speed_sums");
+    };
+    return o;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("driver: observers sample at exact times and see every snapshot", "[driver]") {
+  const auto cfg = parse_scene_config(column, "column");
+  const CubicSpline<2> W(cfg.h());
+  Sim sim(cfg, W);
+  DriveOptions opt;
+  opt.output_dir = fresh_dir("samples");
+  opt.progress = false;
+  opt.sample_interval = 0.03;
+  opt.exact_times = {0.05};
+  Recorder rec;
+  std::vector<int> snapshots;
+  auto o = rec.observer();
+  o.output = [&](const Sim&, int k) { snapshots.push_back(k); };
+  const RunSummary s = drive(sim, cfg, opt, {o});
+  // time.start, the multiples of 0.03, the exact time 0.05 and time.end, each to round-off.
+  const std::vector<Real> want = {0.0, 0.03, 0.05, 0.06, 0.09, 0.1};
+  REQUIRE(rec.times.size() == want.size());
+  for (std::size_t k = 0; k < want.size(); ++k) CHECK(std::abs(rec.times[k] - want[k]) < 1e-12);
+  CHECK(!s.stopped);
+  CHECK(std::abs(s.end_time - 0.1) < 1e-12);
+  // Snapshots at 0, 0.02, ..., 0.1 (the last written by finish()), each reported in order.
+  REQUIRE(s.snapshots == 6);
+  CHECK(snapshots == std::vector<int>{0, 1, 2, 3, 4, 5});
+}
+
+TEST_CASE("driver: an observer that is done ends the run there, completed", "[driver]") {
+  const auto cfg = parse_scene_config(column, "column");
+  const CubicSpline<2> W(cfg.h());
+  Sim sim(cfg, W);
+  DriveOptions opt;
+  opt.output_dir = fresh_dir("done");
+  opt.progress = false;
+  opt.sample_interval = 0.01;
+  Observer<Sim> o;
+  o.done = [](const Sim& s) { return s.time() > 0.035; };
+  const RunSummary s = drive(sim, cfg, opt, {o});
+  CHECK(!s.stopped);
+  CHECK(std::abs(s.end_time - 0.04) < 1e-12);
+}
+
+TEST_CASE("driver: stopped by max_steps and resumed, observers continue bit for bit", "[driver]") {
+  const auto cfg = parse_scene_config(column, "column");
+  const CubicSpline<2> W(cfg.h());
+  DriveOptions opt;
+  opt.progress = false;
+  opt.sample_interval = 0.007;  // the stop falls inside a sampling interval
+  Recorder straight, resumed;
+  long steps = 0;
+  {
+    Sim sim(cfg, W);
+    opt.output_dir = fresh_dir("straight");
+    steps = drive(sim, cfg, opt, {straight.observer()}).steps;
+  }
+  opt.output_dir = fresh_dir("resumed");
+  {
+    Sim sim(cfg, W);
+    opt.max_steps = steps / 2;
+    const RunSummary s = drive(sim, cfg, opt, {resumed.observer()});
+    REQUIRE(s.stopped);
+    REQUIRE(s.steps == steps / 2);
+  }
+  resumed = Recorder{};  // forget the first part: the checkpoint must bring it back
+  {
+    Sim sim(cfg, W);
+    opt.max_steps = -1;
+    opt.resume = true;
+    const RunSummary s = drive(sim, cfg, opt, {resumed.observer()});
+    CHECK(s.resumed_from == steps / 2);
+    CHECK(s.steps == steps);
+  }
+  REQUIRE(resumed.times.size() == straight.times.size());
+  CHECK(resumed.times == straight.times);
+  CHECK(resumed.speed_sums == straight.speed_sums);  // the same states, bit for bit
+}
