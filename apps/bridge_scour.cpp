@@ -23,6 +23,8 @@
 #include <limits>
 #include <memory>
 #include <sph/diag/bed_profile.hpp>
+#include <sph/diag/conservation.hpp>
+#include <sph/diag/front.hpp>
 #include <sph/diag/wall_force.hpp>
 #include <sph/io/text_output.hpp>
 #include <sph/kernels/kernels.hpp>
@@ -70,39 +72,23 @@ struct Window {
 };
 Window scour_window(const sph::BridgeConfig& b) { return {-b.deck_length, 2 * b.deck_length}; }
 
-/// The water's surge front downstream of the reservoir: the right edge of the run of columns,
-/// starting at the gate, where the water surface stands higher than the tailwater by more than
-/// max(2 dx, 5% of the dam-break head) [m]. Columns of width 2 dx.
+/// The water's surge front downstream of the reservoir [m]: the binned front (sph::scan_front)
+/// from the gate, columns of width 2 dx, where the water surface stands higher than the tailwater
+/// by more than max(2 dx, 5% of the dam-break head).
 Real wave_front(const sph::Particles<2>& p, const sph::BridgeConfig& b, Real dx, int water,
                 std::vector<Real>& top) {
-  const Real bin = 2 * dx, x0 = b.x_gate();
-  const auto n = static_cast<std::size_t>(std::ceil((b.x_end() - x0) / bin));
-  top.assign(n, -std::numeric_limits<Real>::infinity());
-  for (Index i = 0; i < p.size(); ++i) {
-    if (!p.is_fluid(i) || p.phase[i] != water) continue;
-    const Real s = (p.x[i][0] - x0) / bin;
-    if (!(s >= 0 && s < static_cast<Real>(n))) continue;
-    Real& t = top[static_cast<std::size_t>(s)];
-    t = std::max(t, p.x[i][1] + dx / 2);
-  }
-  const Real rise =
+  sph::FrontScan f;
+  f.x_start = b.x_gate();
+  f.bin = 2 * dx;
+  f.x_end = b.x_end();
+  f.min_top =
       b.tailwater_depth + std::max(2 * dx, Real(0.05) * (b.reservoir_height - b.tailwater_depth));
-  std::size_t k = 0;
-  while (k < n && top[k] > rise) ++k;
-  return std::min(x0 + static_cast<Real>(k) * bin, b.x_end());
+  f.top_offset = dx / 2;
+  return sph::scan_front(
+      p, f, [&](Index i) { return p.phase[i] == water; }, top);
 }
 
-/// Mass of one phase [kg/m], summed over the sorted particle masses: independent of the particle
-/// order, so bit-identical while no particle is lost or changed.
-Real phase_mass(const sph::Particles<2>& p, int phase, std::vector<Real>& scratch) {
-  scratch.clear();
-  for (Index i = 0; i < p.size(); ++i)
-    if (p.is_fluid(i) && p.phase[i] == phase) scratch.push_back(p.m[i]);
-  std::sort(scratch.begin(), scratch.end());
-  Real m = 0;
-  for (Real x : scratch) m += x;
-  return m;
-}
+using sph::phase_mass;  // sorted sum, independent of the particle order
 
 /// Mean initial bed surface [m] over the scour window's columns.
 Real initial_bed_level(const sph::BedProfile& bed, const Window& win) {

@@ -34,6 +34,7 @@
 #include <thread>
 #include <vector>
 
+#include "common/table.hpp"
 #include "convergence/dp_list.hpp"
 #include "convergence/measure.hpp"
 #include "sweep/app_helpers.hpp"
@@ -571,18 +572,7 @@ void write_csv(const std::string& path, const CaseDef& c, const std::vector<cons
 
 void print_table(const std::vector<std::string>& head,
                  const std::vector<std::vector<std::string>>& rows) {
-  std::vector<std::size_t> w(head.size());
-  for (std::size_t k = 0; k < head.size(); ++k) {
-    w[k] = head[k].size();
-    for (const auto& r : rows) w[k] = std::max(w[k], r[k].size());
-  }
-  const auto line = [&](const std::vector<std::string>& r) {
-    std::string s = " ";
-    for (std::size_t k = 0; k < r.size(); ++k) s += fmt::format(" {:>{}}", r[k], w[k]);
-    fmt::print("{}\n", s);
-  };
-  line(head);
-  for (const auto& r : rows) line(r);
+  apps::print_table(head, rows, {.right = true});
 }
 
 std::vector<std::string> table_row(const CaseDef& c, const Run& r, const std::string& first) {

@@ -30,6 +30,7 @@
 #include <thread>
 #include <vector>
 
+#include "common/table.hpp"
 #include "sweep/app_helpers.hpp"
 #include "sweep/json_reader.hpp"
 #include "sweep/subprocess.hpp"
@@ -520,23 +521,12 @@ int merge(const Plan& plan, const Options& opt) {
   std::vector<std::string> head = {"case", "hb [m]", "rho_s [kg/m^3]"};
   for (const auto& t : times) head.push_back(fmt::format("t = {} s [cm]", t));
   head.insert(head.end(), {"final [cm]", "runtime", "status"});
-  std::vector<std::size_t> w(head.size());
-  for (std::size_t c = 0; c < head.size(); ++c) {
-    w[c] = head[c].size();
-    for (const auto& r : table) w[c] = std::max(w[c], r[c].size());
-  }
   if (!opt.quiet) {
     fmt::print("scour_sweep: max scour depth, {} of {} cases done ({})\n",
                plan.cases.size() - static_cast<std::size_t>(not_ok), plan.cases.size(),
                (f.out / "sweep.csv").string());
-    const auto print_row = [&](const std::vector<std::string>& r) {
-      std::string line = " ";  // right-aligned columns, the status (last) left-aligned
-      for (std::size_t c = 0; c < r.size(); ++c)
-        line += c + 1 < r.size() ? fmt::format(" {:>{}}", r[c], w[c]) : fmt::format("  {}", r[c]);
-      fmt::print("{}\n", line);
-    };
-    print_row(head);
-    for (const auto& r : table) print_row(r);
+    // Right-aligned columns, the status (last) left-aligned.
+    apps::print_table(head, table, {.right = true, .last_left = true});
   }
   const std::vector<std::string> plot = {
       "/usr/bin/python3", std::string(SPH_SOURCE_DIR) + "/scripts/plot_sweep.py", f.out.string()};

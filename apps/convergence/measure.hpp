@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <sph/diag/front.hpp>
 #include <sph/io/hdf5_snapshot.hpp>
 #include <sstream>
 #include <stdexcept>
@@ -108,15 +109,8 @@ inline double read_json_number(const std::string& path, const char* key) {
 /// are right edges of 2 dx bins, steps of 2 dx, which hide the convergence of an O(dx) quantity).
 inline double leading_edge(std::vector<double> xs, double start, double max_gap, double dx) {
   std::sort(xs.begin(), xs.end());
-  double cur = start;
-  bool reached = false;
-  for (double x : xs) {
-    if (x < cur) continue;
-    if (x - cur >= max_gap) break;
-    cur = x;
-    reached = true;
-  }
-  return reached ? cur + dx / 2 : start;
+  const auto end = sph::chain_end(xs, start, max_gap);
+  return end ? *end + dx / 2 : start;
 }
 
 /// A front [m] against time [s], one value per snapshot.

@@ -4,11 +4,13 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <sph/diag/conservation.hpp>
 #include <sph/kernels/kernels.hpp>
 #include <sph/scene/driver.hpp>
 #include <sph/scene/run.hpp>
 #include <sph/scene/simulation.hpp>
 
+#include "../common/table.hpp"
 #include "validate_case.hpp"
 
 #ifndef SPH_SOURCE_DIR
@@ -99,16 +101,12 @@ std::vector<Real> top_profile(const sph::Particles<2>& p, Real x0, Real bin, int
 }
 
 PhaseMass phase_mass(const sph::Particles<2>& p, std::size_t phases) {
-  std::vector<std::vector<Real>> m(phases);
-  for (Index i = 0; i < p.size(); ++i)
-    if (p.is_fluid(i)) m[p.phase[i]].push_back(p.m[i]);
   PhaseMass out;
-  for (auto& v : m) {
-    std::sort(v.begin(), v.end());
-    Real s = 0;
-    for (Real x : v) s += x;
-    out.count.push_back(static_cast<long>(v.size()));
-    out.mass.push_back(s);
+  std::vector<Real> scratch;
+  for (std::size_t k = 0; k < phases; ++k) {
+    Index n = 0;
+    out.mass.push_back(sph::phase_mass(p, static_cast<int>(k), scratch, &n));
+    out.count.push_back(static_cast<long>(n));
   }
   return out;
 }
@@ -168,26 +166,7 @@ bool plot(const std::string& name, const Options& opt) {
 
 void print_table(const std::vector<std::string>& header,
                  const std::vector<std::vector<std::string>>& rows) {
-  for (const auto& r : rows)
-    if (r.size() != header.size())
-      throw std::logic_error(
-          fmt::format("print_table: a row of {} cells under {} columns", r.size(), header.size()));
-  std::vector<std::size_t> w(header.size());
-  for (std::size_t c = 0; c < header.size(); ++c) {
-    w[c] = header[c].size();
-    for (const auto& r : rows) w[c] = std::max(w[c], r[c].size());
-  }
-  auto line = [&](const std::vector<std::string>& cells) {
-    std::string s;
-    for (std::size_t c = 0; c < cells.size(); ++c)
-      s += fmt::format("{:<{}}", cells[c], w[c]) + (c + 1 < cells.size() ? "  " : "");
-    fmt::print("{}\n", s);
-  };
-  line(header);
-  std::size_t total = 0;
-  for (auto x : w) total += x + 2;
-  fmt::print("{}\n", std::string(total - 2, '-'));
-  for (const auto& r : rows) line(r);
+  apps::print_table(header, rows, {.rule = true});
 }
 
 }  // namespace validate

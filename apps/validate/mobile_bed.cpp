@@ -2,6 +2,7 @@
 #include "mobile_bed.hpp"
 
 #include <algorithm>
+#include <sph/diag/front.hpp>
 #include <sph/scene/run.hpp>
 
 namespace validate {
@@ -41,19 +42,11 @@ Real front_at(const MobileBedRun& r, Real t) {
 
 Real water_front(const sph::Particles<2>& p, Real x_gate, Real bin, int water, int sand,
                  Real lifted_y) {
-  std::vector<char> occupied;
-  for (Index i = 0; i < p.size(); ++i) {
-    if (!p.is_fluid(i)) continue;
-    if (!(p.phase[i] == water || (p.phase[i] == sand && p.x[i][1] > lifted_y))) continue;
-    const Real s = (p.x[i][0] - x_gate) / bin;
-    if (!(s >= 0) || s > 1e7) continue;
-    const auto k = static_cast<std::size_t>(s);
-    if (k >= occupied.size()) occupied.resize(k + 1, 0);
-    occupied[k] = 1;
-  }
-  std::size_t k = 0;
-  while (k < occupied.size() && occupied[k]) ++k;
-  return x_gate + static_cast<Real>(k) * bin;
+  std::vector<Real> top;
+  return sph::scan_front(
+      p, sph::FrontScan{x_gate, bin},
+      [&](Index i) { return p.phase[i] == water || (p.phase[i] == sand && p.x[i][1] > lifted_y); },
+      top);
 }
 
 MobileBedSpec mobile_bed_spec(const sph::SceneConfig& cfg, std::vector<Real> times) {
