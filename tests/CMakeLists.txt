@@ -35,6 +35,10 @@ if(SPH_BUILD_APPS)
 endif()
 add_subdirectory(consumer_test)
 
+add_test(NAME "structure: core free of physics, no apps/ in libsph, files within 600 lines, one driver, table printer, front detector"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/structure/check_structure.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties("structure: core free of physics, no apps/ in libsph, files within 600 lines, one driver, table printer, front detector"
+  PROPERTIES LABELS format)
 add_test(NAME "format: every C++ file follows .clang-format"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format/check_format.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties("format: every C++ file follows .clang-format" PROPERTIES LABELS format)

@@ -14,7 +14,7 @@
 /// (documented in docs/theory.md).
 #include <algorithm>
 #include <cmath>
-#include <sph/core/model.hpp>
+#include <sph/model/model.hpp>
 #include <sph/neighbors/cell_grid.hpp>
 
 namespace sph {

@@ -4,7 +4,7 @@
 /// rate field, a fluid density outside [density_min, density_max] rho0, a fluid particle outside
 /// the domain, or a wall particle off its prescribed path x_ref + v (t - t_ref).
 #include <cmath>
-#include <sph/core/model.hpp>
+#include <sph/model/model.hpp>
 #include <sph/particles/particles.hpp>
 #include <type_traits>
 

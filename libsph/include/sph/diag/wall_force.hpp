@@ -13,7 +13,7 @@
 /// reproducible. The fused step pass (terms/continuity_momentum.hpp) evaluates the same terms
 /// inline for speed: a change to one must be made to both (tests/unit/test_wall_force.cpp).
 #include <sph/boundary/dummy_particles.hpp>
-#include <sph/core/model.hpp>
+#include <sph/model/model.hpp>
 #include <sph/neighbors/cell_grid.hpp>
 #include <sph/terms/viscous_stress.hpp>
 #include <vector>

@@ -7,7 +7,7 @@
 /// particles walls also carry a density. With implicit viscosity (docs/theory.md section 13) the
 /// implicitly integrated particles take a(n) + a_visc in the predictor and their corrector velocity
 /// from the backward-Euler viscous solve.
-#include <sph/core/model.hpp>
+#include <sph/model/model.hpp>
 #include <sph/particles/particles.hpp>
 
 namespace sph {

@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <sph/core/model.hpp>
+#include <sph/model/model.hpp>
 #include <sph/particles/particles.hpp>
 
 namespace sph {

@@ -1,6 +1,6 @@
 #pragma once
 /// Turning a validated SceneConfig into particles and a Model (2D scenes).
-#include <sph/core/model.hpp>
+#include <sph/model/model.hpp>
 #include <sph/particles/particles.hpp>
 #include <sph/scene/config.hpp>
 

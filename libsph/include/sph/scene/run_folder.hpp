@@ -7,9 +7,9 @@
 #include <functional>
 #include <limits>
 #include <memory>
-#include <sph/core/model.hpp>
 #include <sph/integrate/viscous_solve_stats.hpp>
 #include <sph/io/text_output.hpp>
+#include <sph/model/model.hpp>
 #include <sph/particles/particles.hpp>
 #include <sph/scene/config.hpp>
 #include <string>

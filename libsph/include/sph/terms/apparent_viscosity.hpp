@@ -8,7 +8,7 @@
 /// water) is a suspension with the Vand viscosity. docs/theory.md sections 9 and 11.
 /// With the strain-rate viscous operator it also writes tau_i = 2 eta_i e_i of fluid particles
 /// from the same velocity gradient, so viscous_stress only has the walls left to do.
-#include <sph/core/model.hpp>
+#include <sph/model/model.hpp>
 #include <sph/neighbors/cell_grid.hpp>
 #include <sph/terms/pore_pressure.hpp>
 #include <sph/terms/viscous_stress.hpp>

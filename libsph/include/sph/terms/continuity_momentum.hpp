@@ -15,8 +15,8 @@
 /// where the hydrostatic part rho_i^H - rho_j^H = rho_ij g . x_ij / c^2(rho_ij) (Fourtakas only).
 #include <array>
 #include <sph/boundary/dummy_particles.hpp>
-#include <sph/core/model.hpp>
 #include <sph/kernels/kernels.hpp>
+#include <sph/model/model.hpp>
 #include <sph/neighbors/cell_grid.hpp>
 #include <sph/terms/viscous_stress.hpp>
 

@@ -3,7 +3,7 @@
 /// and, with dynamic boundary particles, for walls too.
 #include <algorithm>
 #include <cmath>
-#include <sph/core/model.hpp>
+#include <sph/model/model.hpp>
 #include <sph/particles/particles.hpp>
 
 namespace sph {

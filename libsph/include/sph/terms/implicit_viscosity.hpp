@@ -34,9 +34,9 @@
 #include <cmath>
 #include <sph/boundary/dummy_particles.hpp>
 #include <sph/core/fixed_order_sum.hpp>
-#include <sph/core/model.hpp>
 #include <sph/integrate/viscous_solve_stats.hpp>
 #include <sph/kernels/kernels.hpp>
+#include <sph/model/model.hpp>
 #include <sph/neighbors/cell_grid.hpp>
 #include <sph/terms/viscous_stress.hpp>
 #include <vector>

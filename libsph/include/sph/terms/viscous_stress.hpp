@@ -5,8 +5,8 @@
 ///   tau_i = 2 mu_i e_i   [Pa].
 /// u is the particle velocity, and for dummy wall particles the no-slip ghost velocity.
 #include <algorithm>
-#include <sph/core/model.hpp>
 #include <sph/kernels/kernels.hpp>
+#include <sph/model/model.hpp>
 #include <sph/neighbors/cell_grid.hpp>
 
 namespace sph {

@@ -1,9 +1,11 @@
 #pragma once
 /// The resolved physical and numerical model of a scene, as the passes see it: per-phase
 /// equations of state and viscosities, gravity, and the stabilisation options as enums
-/// (converted once from the scene's method names).
+/// (converted once from the scene's method names). The floor above the physics headers (eos/,
+/// rheology/) and below the passes (terms/, integrate/); core/ stays free of physics.
 #include <algorithm>
 #include <limits>
+#include <sph/core/methods.hpp>
 #include <sph/core/types.hpp>
 #include <sph/eos/tait.hpp>
 #include <sph/rheology/drucker_prager.hpp>
@@ -12,26 +14,6 @@
 #include <vector>
 
 namespace sph {
-
-enum class DensityDiffusion { none, molteni_colagrossi, fourtakas };
-enum class ViscosityOperator { strain_rate, morris };
-enum class BoundaryMethod { adami, dynamic };
-
-/// What limited the last time step.
-enum class DtLimit { fixed, cfl, force, viscous };
-inline const char* to_string(DtLimit l) noexcept {
-  switch (l) {
-    case DtLimit::fixed:
-      return "fixed";
-    case DtLimit::cfl:
-      return "cfl";
-    case DtLimit::force:
-      return "force";
-    case DtLimit::viscous:
-      return "viscous";
-  }
-  return "?";
-}
 
 /// The rheology of one phase: Newtonian (viscosity mu), or HBP with a constant or a
 /// Drucker-Prager yield stress.
