@@ -2,7 +2,11 @@
 /// The main pair pass: density rate (seed eq. 5, in its multi-phase form) with optional density
 /// diffusion, and acceleration (seed eq. 6 with the total stress sigma = -p I + tau) with optional
 /// Monaghan artificial viscosity or the Morris et al. (1997) laminar operator. Gather into row i:
-/// no atomics, so the result does not depend on the thread count.
+/// no atomics, so the result does not depend on the thread count. Each term is a named inline
+/// function in its own header, with its citation and unit test (tests/unit/test_pair_terms.cpp):
+/// pressure_force, artificial_viscosity, strain_rate_stress, morris_viscosity (with
+/// pair_viscosity, viscous_stress.hpp), wall_ghost, density_diffusion, gravity; this pass fuses
+/// them over one neighbour batch.
 ///
 ///   drho_i/dt = rho_i sum_j V_j v_ij . grad_i W_ij  +  D_i
 ///   dv_i/dt   = sum_j m_j [ -(p_i + p_j) I + tau_i + tau_j ] / (rho_i rho_j) . grad_i W_ij + g
@@ -18,7 +22,14 @@
 #include <sph/kernels/kernels.hpp>
 #include <sph/model/model.hpp>
 #include <sph/neighbors/cell_grid.hpp>
+#include <sph/terms/artificial_viscosity.hpp>
+#include <sph/terms/density_diffusion.hpp>
+#include <sph/terms/gravity.hpp>
+#include <sph/terms/morris_viscosity.hpp>
+#include <sph/terms/pressure_force.hpp>
+#include <sph/terms/strain_rate_stress.hpp>
 #include <sph/terms/viscous_stress.hpp>
+#include <sph/terms/wall_ghost.hpp>
 
 namespace sph {
 
@@ -98,7 +109,8 @@ void continuity_and_momentum(const CellGrid<D>& grid, Particles<D>& p, const K& 
   std::array<Real, max_phase_table> mu_wall{};  // a wall neighbour's pair viscosity: 2 mu_i
   if (table)
     for (int a = 0; a < nph; ++a) {
-      mu_wall[a] = implicit ? explicit_part(2 * mu[a], imp[a]) : 2 * mu[a];
+      const Real mu_w = wall_pair_viscosity(mu[a]);
+      mu_wall[a] = implicit ? explicit_part(mu_w, imp[a]) : mu_w;
       for (int c = 0; c < nph; ++c) {
         const Real mu_ac = pair_viscosity(mu[a], mu[c]);
         mu_tab[a * nph + c] = implicit ? explicit_part(mu_ac, imp[a] * imp[c]) : mu_ac;
@@ -116,7 +128,7 @@ void continuity_and_momentum(const CellGrid<D>& grid, Particles<D>& p, const K& 
       const Real pi = pr[i];
       const int phi = phase[i];
       const Tait& eos_i = eos[phi];
-      const Real dcoef = diffuse * 2 * model.delta * h * eos_i.c0;
+      const Real dcoef = diffuse * density_diffusion_coefficient(model.delta, h, eos_i.c0);
       const Real hyd = hydro / (eos_i.c0 * eos_i.c0);
       const Real mui = ApparentViscosity ? eta[i] : mu[phi];
       const Real hi = EvolvingH ? hs[i] : h;
@@ -172,17 +184,18 @@ void continuity_and_momentum(const CellGrid<D>& grid, Particles<D>& p, const K& 
                 const Real reg = r2 * inv_den;
                 // Pressure: -(p_i + p_j) grad W; Monaghan's artificial viscosity, approaching
                 // pairs.
-                Real coef = -(pi + pr[j]);
+                Real coef = pressure_pair_coefficient(pi, pr[j]);
                 if (General && alpha > 0) {
                   const Real cbar = Real(0.5) * (eos_i.c0 + eos[phj].c0);
-                  coef += av * cbar * std::min(vdx, Real(0)) * inv_den * rhoi * rhoj * inv_rbar;
+                  coef += artificial_viscosity_coefficient(av, cbar, vdx, inv_den, rhoi, rhoj,
+                                                           inv_rbar);
                 }
                 // Viscous stress (strain-rate operator): (tau_i + tau_j) . x_ij.
                 Real tx = 0, ty = 0;
                 if (General && stress) {
-                  const Mat<D> ts = p.tau[i] + p.tau[j];
-                  tx = ts(0, 0) * dx + ts(0, 1) * dy;
-                  ty = ts(1, 0) * dx + ts(1, 1) * dy;
+                  const PairTraction t = strain_rate_stress_pair(p.tau[i], p.tau[j], dx, dy);
+                  tx = t.x;
+                  ty = t.y;
                 }
                 // Morris: mu_ij (x_ij . grad W) / (rho_i rho_j (r^2 + eta^2)) u_ij.
                 Real mu_pair;
@@ -193,17 +206,17 @@ void continuity_and_momentum(const CellGrid<D>& grid, Particles<D>& p, const K& 
                   mu_pair = pair_viscosity(mui, fj * muj_fluid + (1 - fj) * mui);
                   if (implicit) mu_pair = explicit_part(mu_pair, imp[phi] * imp[phj]);
                 }
-                const Real vis = morris * mrr * mu_pair * F * reg;
-                const Real ujx = fj * vjx + (1 - fj) * vw_flat[2 * j];
-                const Real ujy = fj * vjy + (1 - fj) * vw_flat[2 * j + 1];
+                const Real vis = morris * morris_pair_factor(mrr, mu_pair, F, reg);
+                const Real ujx = viscous_neighbor_velocity(fj, vjx, vw_flat[2 * j]);
+                const Real ujy = viscous_neighbor_velocity(fj, vjy, vw_flat[2 * j + 1]);
                 // One add per lane sum and pair: the loop's only carried dependences.
                 const Real mF = mrr * F;
                 sx[l] += mF * (coef * dx + tx) + vis * (vix - ujx);
                 sy[l] += mF * (coef * dy + ty) + vis * (viy - ujy);
                 // Density diffusion within one fluid phase, less its hydrostatic part (Fourtakas):
                 // rho^H_i - rho^H_j = rho_ij g . x_ij / c^2(rho_ij), c^2 = c0^2 (rho_ij / rho0)^6.
-                const Real s = eos_i.rho0 * inv_rbar, s2 = s * s, inv_s6 = s2 * s2 * s2;
-                const Real drho = rhoi - rhoj - hyd * rbar * (gx * dx + gy * dy) * inv_s6;
+                const Real drho = density_diffusion_difference(rhoi, rhoj, rbar, inv_rbar,
+                                                               eos_i.rho0, hyd, gx, gy, dx, dy);
                 const Real same = fj * (phase_j == phi ? Real(1) : Real(0));
                 sd[l] += same * Vj * drho * F * reg;
               }
@@ -214,8 +227,8 @@ void continuity_and_momentum(const CellGrid<D>& grid, Particles<D>& p, const K& 
           });
       p.drho[i] = rhoi * drho_v + drho_d;
       if (fluid_i) {
-        p.a[i][0] = ax + gx;
-        p.a[i][1] = ay + gy;
+        p.a[i][0] = with_gravity(ax, gx);
+        p.a[i][1] = with_gravity(ay, gy);
       } else {
         p.a[i] = Vec<D>::Zero();
       }
