@@ -20,7 +20,7 @@ bad=$(grep -rn -E '#include +"[^"]*apps/|#include +"\.\./\.\./apps|#include <app
 
 # Files over the limit, with the length they may not exceed.
 declare -A allowed=(
-  [libsph/src/scene/config.cpp]=1134
+  [libsph/src/scene/config.cpp]=1046
   [apps/convergence.cpp]=831
   [tests/unit/test_config.cpp]=711
   [apps/scour_sweep.cpp]=661

@@ -59,8 +59,9 @@ friction_angle = 35.0
   CHECK(cfg.resolved_json.find("\"dp_matching\": \"plane_strain\"") != std::string::npos);
   const auto model = make_model(cfg);
   REQUIRE(model.rheology.size() == 1);
-  CHECK(model.rheology[0].hbp);
-  CHECK(model.rheology[0].dp.a ==
+  CHECK(model.rheology[0].per_particle());
+  REQUIRE(std::holds_alternative<HbpDruckerPrager>(model.rheology[0].law));
+  CHECK(std::get<HbpDruckerPrager>(model.rheology[0].law).dp.a ==
         Approx(3 * std::tan(35 * M_PI / 180) /
                std::sqrt(9 + 12 * std::pow(std::tan(35 * M_PI / 180), 2))));
   CHECK(model.max_kinematic_viscosity() == Approx(200.0 / 1800.0));
@@ -102,5 +103,52 @@ TEST_CASE("rheology keys are checked", "[config][rheology]") {
         "[phases.sand]\nc0 = 20.0\nrheology = \"hbp\"\nviscosity_cap = 10.0\nporosity = 1.2\n"));
     CHECK(e.find("phases.sand.porosity") != std::string::npos);
     CHECK(e.find("0.9") != std::string::npos);
+  }
+}
+
+TEST_CASE("each rheology name selects its constitutive model type", "[config][rheology]") {
+  const auto law = [](const std::string& phase) {
+    return make_model(parse_scene_config(scene(phase), "rheology.toml")).rheology[0].law;
+  };
+  CHECK(std::holds_alternative<Newtonian>(law("[phases.sand]\nc0 = 20.0\n")));
+  CHECK(std::holds_alternative<HbpDruckerPrager>(
+      law("[phases.sand]\nc0 = 20.0\nrheology = \"hbp\"\nviscosity_cap = 10.0\n")));
+  const auto bingham =
+      law("[phases.sand]\nc0 = 20.0\nrheology = \"hbp\"\nviscosity_cap = 10.0\n"
+          "yield_criterion = \"constant\"\nyield_stress = 5.0\n");
+  REQUIRE(std::holds_alternative<HbpConstantYield>(bingham));
+  CHECK(std::get<HbpConstantYield>(bingham).tau_y == 5.0);
+  // The worked example of docs/architecture.md: a Carreau fluid.
+  const auto gel =
+      law("[phases.sand]\nc0 = 20.0\nrheology = \"carreau\"\ndynamic_viscosity = 2.0\n"
+          "viscosity_infinite = 0.01\ncarreau_time = 0.5\npower_index = 0.4\n");
+  REQUIRE(std::holds_alternative<Carreau>(gel));
+  const Carreau& c = std::get<Carreau>(gel);
+  CHECK(c.eta_0 == 2.0);
+  CHECK(c.eta_inf == 0.01);
+  CHECK(c.lambda == 0.5);
+  CHECK(c.n == 0.4);
+}
+
+TEST_CASE("Carreau keys are checked", "[config][rheology]") {
+  SECTION("shear thickening is out of range") {
+    const auto e =
+        error_of(scene("[phases.sand]\nc0 = 20.0\nrheology = \"carreau\"\npower_index = 1.5\n"));
+    CHECK(e.find("phases.sand.power_index") != std::string::npos);
+  }
+  SECTION("eta_inf above eta_0 is out of range") {
+    const auto e =
+        error_of(scene("[phases.sand]\nc0 = 20.0\nrheology = \"carreau\"\ndynamic_viscosity = 1.0\n"
+                       "viscosity_infinite = 2.0\n"));
+    CHECK(e.find("phases.sand.viscosity_infinite") != std::string::npos);
+  }
+  SECTION("hbp keys on a Carreau phase are errors, Carreau keys on an hbp phase too") {
+    auto e =
+        error_of(scene("[phases.sand]\nc0 = 20.0\nrheology = \"carreau\"\nyield_stress = 5.0\n"));
+    CHECK(e.find("only to rheology = \"hbp\"") != std::string::npos);
+    e =
+        error_of(scene("[phases.sand]\nc0 = 20.0\nrheology = \"hbp\"\nviscosity_cap = "
+                       "10.0\ncarreau_time = 1.0\n"));
+    CHECK(e.find("only to rheology = \"carreau\"") != std::string::npos);
   }
 }

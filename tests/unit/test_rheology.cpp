@@ -4,9 +4,12 @@
 #include <cmath>
 #include <limits>
 #include <sph/kernels/kernels.hpp>
+#include <sph/model/model.hpp>
 #include <sph/neighbors/cell_grid.hpp>
+#include <sph/rheology/constitutive_models.hpp>
 #include <sph/rheology/drucker_prager.hpp>
 #include <sph/rheology/herschel_bulkley_papanastasiou.hpp>
+#include <sph/terms/apparent_viscosity.hpp>
 #include <sph/terms/viscous_stress.hpp>
 
 using namespace sph;
@@ -120,4 +123,57 @@ TEST_CASE("Drucker-Prager: the three matchings, monotone in pressure, no strengt
   CHECK(coh.yield_stress(0) == Approx(200 / std::sqrt(1.0)));  // 3 c / sqrt(9) = c
   const auto coh_cone = DruckerPrager::from_mohr_coulomb(30, 100, DpMatching::compression_cone);
   CHECK(coh_cone.kappa == Approx(2 * std::sqrt(3.0) * 100 * std::cos(M_PI / 6) / 2.5));
+}
+
+TEST_CASE("Carreau: the shear stress of simple shear, its limits and its power-law slope",
+          "[rheology]") {
+  const Carreau c{2.0, 0.01, 0.5, 0.4};  // eta_0, eta_inf [Pa s], lambda [s], n
+  // tau = eta(gdot) gdot in simple shear; at lambda gdot = 1, (1 + 1)^((n - 1) / 2) = 2^-0.3.
+  const Real g1 = 1 / c.lambda;
+  CHECK(c.eta(g1, 0) * g1 == Approx((0.01 + 1.99 * std::pow(2.0, -0.3)) * 2.0).epsilon(1e-14));
+  CHECK(c.eta(0, 0) == 2.0);  // Newtonian plateau at rest
+  // Towards eta_inf at high rates: at lambda gdot = 5e11 the remainder is 1.99 (5e11)^-0.6.
+  CHECK(c.eta(1e12, 0) == Approx(0.01 + 1.99 * std::pow(5e11, -0.6)).epsilon(1e-12));
+  CHECK(c.eta_max() == 2.0);  // no cap needed: eta <= eta_0
+  // Between the plateaus (eta_inf = 0) the stress follows the power law: d ln tau / d ln gdot = n.
+  const Carreau pl{2.0, 0.0, 0.5, 0.4};
+  const Real a = 1e4, b = 2e4;
+  const Real slope = std::log(pl.eta(b, 0) * b / (pl.eta(a, 0) * a)) / std::log(b / a);
+  CHECK(slope == Approx(0.4).epsilon(1e-6));
+}
+
+TEST_CASE("the apparent-viscosity pass gives a Carreau phase eta of its SPH shear rate",
+          "[rheology]") {
+  // Simple shear u = (gdot y, 0) on a lattice: the pass visits the phase's Carreau model, and an
+  // interior particle gets eta(gdot_SPH), gdot_SPH = sqrt(2 e:e) from the same strain rate.
+  const Real dx = 0.01, gdot = 3.0;
+  Particles<2> p;
+  for (int i = 0; i < 21; ++i)
+    for (int j = 0; j < 21; ++j) {
+      const Vec2 x(i * dx, j * dx);
+      p.push_back(x, Vec2(gdot * x[1], 0), 1000, 1000 * dx * dx, 0, Kind::fluid, i * 21 + j);
+    }
+  p.enable_apparent_viscosity();
+  const CubicSpline<2> W(1.3 * dx);
+  CellGrid<2> grid(Vec2(-dx, -dx), Vec2(0.21, 0.21), W.support());
+  grid.update(p);
+  Model<2> model;
+  model.eos.emplace_back(1000.0, 20.0);
+  model.mu.push_back(2.0);
+  const Carreau law{2.0, 0.01, 0.5, 0.4};
+  PhaseRheology r;
+  r.law = law;
+  model.rheology.push_back(r);
+  model.h = 1.3 * dx;
+  apparent_viscosity(grid, p, W, model);
+  int checked = 0;
+  for (Index i = 0; i < p.size(); ++i) {
+    if ((p.x[i] - Vec2(0.1, 0.1)).norm() > 1e-9) continue;
+    const Real g_sph = shear_rate(strain_rate(grid, p, W, i));
+    CHECK(g_sph == Approx(gdot).epsilon(0.02));  // the lattice moment, as above
+    CHECK(p.eta[i] == Approx(law.eta(g_sph, 0)).epsilon(1e-13));
+    CHECK(p.eta[i] < law.eta_0);  // thinned
+    ++checked;
+  }
+  CHECK(checked == 1);
 }

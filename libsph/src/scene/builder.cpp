@@ -41,7 +41,7 @@ std::vector<Real> implicit_phases(const SceneConfig& cfg, const Model<2>& m) {
   for (std::size_t k = 0; k < cfg.phases.size(); ++k) {
     const Real nu = m.mu[k] / m.eos[k].rho0;
     const bool stiff = nu > 0 && cfg.numerics.viscous_factor * m.h * m.h / nu < dt_cfl;
-    f[k] = m.rheology[k].hbp || stiff ? 1 : 0;
+    f[k] = m.rheology[k].per_particle() || stiff ? 1 : 0;
   }
   return f;
 }
@@ -54,14 +54,7 @@ Model<2> make_model(const SceneConfig& cfg) {
     m.eos.emplace_back(ph.rho0, ph.c0);
     m.mu.push_back(ph.dynamic_viscosity);
     PhaseRheology r;
-    if (ph.rheology == "hbp") {
-      r.hbp = true;
-      r.hb = {ph.dynamic_viscosity, ph.power_index, ph.papanastasiou_m, ph.viscosity_cap};
-      r.drucker_prager = ph.yield_criterion == "drucker_prager";
-      r.dp = DruckerPrager::from_mohr_coulomb(ph.friction_angle, ph.cohesion,
-                                              dp_matching_from(ph.dp_matching));
-      r.tau_y = ph.yield_stress;
-    }
+    r.law = rheology_from_config(ph);
     m.rheology.push_back(r);
   }
   m.gravity = cfg.gravity;
@@ -76,11 +69,11 @@ Model<2> make_model(const SceneConfig& cfg) {
   for (std::size_t k = 0; k < cfg.phases.size(); ++k) {
     const PhaseConfig& ph = cfg.phases[k];
     PhaseRheology& r = m.rheology[k];
-    if (!r.hbp) continue;
+    if (!r.per_particle()) continue;
     r.porosity = ph.porosity;
     r.p_eff_floor = ph.effective_pressure_floor * m.dx * std::max(ph.rho0 - rho_pore, Real(0)) * g;
-    r.suspension =
-        m.pore_phase >= 0 && ph.suspension_viscosity == "vand" && ph.suspension_fraction > 0;
+    r.suspension = r.suspends() && m.pore_phase >= 0 && ph.suspension_viscosity == "vand" &&
+                   ph.suspension_fraction > 0;
     r.suspension_fraction = ph.suspension_fraction;
     if (m.pore_phase >= 0) r.vand.mu_fluid = cfg.phases[m.pore_phase].dynamic_viscosity;
   }

@@ -17,6 +17,7 @@
 #include <sstream>
 #include <utility>
 
+#include "config_json.hpp"
 #include "config_text.hpp"
 
 namespace sph {
@@ -143,7 +144,7 @@ const std::vector<SchemaTable>& schema() {
        {"rho0", "c0", "dynamic_viscosity", "rheology", "power_index", "papanastasiou_m",
         "viscosity_cap", "yield_criterion", "yield_stress", "friction_angle", "cohesion",
         "dp_matching", "effective_pressure_floor", "porosity", "suspension_viscosity",
-        "suspension_fraction"}},
+        "suspension_fraction", "carreau_time", "viscosity_infinite"}},
       {"blocks", "[[blocks]]", {"phase", "min", "max", "velocity", "hydrostatic"}},
       {"walls", "[[walls]]", {"shape", "min", "max", "layers", "open_top", "velocity"}},
       {"gates", "[[gates]]", {"min", "max", "remove_time"}},
@@ -686,12 +687,19 @@ void read_phases(const Context& ctx, toml::table& root, SceneConfig& cfg) {
     p.rho0 = t.real("rho0", 1000.0, left_open(0, 1e5), "kg/m^3");
     p.c0 = t.real("c0", std::nullopt, left_open(0, 1e5), "m/s");
     p.dynamic_viscosity = t.real("dynamic_viscosity", 1e-3, closed(0, 1e6), "Pa s");
-    p.rheology = t.choice("rheology", {"newtonian", "hbp"});
+    p.rheology = t.choice("rheology", {"newtonian", "hbp", "carreau"});
     static const char* const hbp_keys[] = {
         "power_index",     "papanastasiou_m",      "viscosity_cap",
         "yield_criterion", "yield_stress",         "friction_angle",
         "cohesion",        "dp_matching",          "effective_pressure_floor",
         "porosity",        "suspension_viscosity", "suspension_fraction"};
+    static const char* const carreau_keys[] = {"power_index", "carreau_time", "viscosity_infinite"};
+    const auto only_for = [&](const char* k, const char* rheology) {
+      if (const toml::node* n = tbl->get(k))
+        ctx.fail(n, path + "." + k,
+                 fmt::format("{}.{} applies only to rheology = \"{}\" (this phase is \"{}\")", path,
+                             k, rheology, p.rheology));
+    };
     if (p.rheology == "hbp") {
       p.power_index = t.real("power_index", 1.0, closed(0.2, 2.0), "");
       p.papanastasiou_m = t.real("papanastasiou_m", 100.0, closed(0, 1e6), "s");
@@ -706,12 +714,20 @@ void read_phases(const Context& ctx, toml::table& root, SceneConfig& cfg) {
       p.porosity = t.real("porosity", 0.4, closed(0, 0.9), "");
       p.suspension_viscosity = t.choice("suspension_viscosity", {"vand", "none"});
       p.suspension_fraction = t.real("suspension_fraction", 0.5, closed(0, 1), "");
-    } else {
+      for (const char* k : carreau_keys)
+        if (std::string(k) != "power_index") only_for(k, "carreau");
+    } else if (p.rheology == "carreau") {
+      p.power_index = t.real("power_index", 0.5, closed(0.2, 1.0), "");
+      p.carreau_time = t.real("carreau_time", 1.0, left_open(0, 1e6), "s");
+      p.viscosity_infinite =
+          t.real("viscosity_infinite", 0.0, closed(0, p.dynamic_viscosity), "Pa s");
       for (const char* k : hbp_keys)
-        if (const toml::node* n = tbl->get(k))
-          ctx.fail(n, path + "." + k,
-                   fmt::format("{}.{} applies only to rheology = \"hbp\" (this phase is \"{}\")",
-                               path, k, p.rheology));
+        if (std::string(k) != "power_index") only_for(k, "hbp");
+      p.effective_pressure_floor = 0;
+    } else {
+      for (const char* k : hbp_keys) only_for(k, "hbp");
+      for (const char* k : carreau_keys)
+        if (std::string(k) != "power_index") only_for(k, "carreau");
     }
     cfg.phases.push_back(std::move(p));
   }
@@ -976,110 +992,6 @@ void check_block_wall_overlaps(const Context& ctx, toml::table& root, const Scen
   }
 }
 
-// ---------------------------------------------------------------------------------------------
-// JSON of the resolved table. Written here rather than with toml::json_formatter, which prints
-// doubles with 17 digits (0.1 -> 0.10000000000000001); fmt gives the shortest exact form.
-
-std::string json_string(std::string_view s) {
-  std::string out = "\"";
-  for (const char ch : s) {
-    const auto c = static_cast<unsigned char>(ch);
-    switch (ch) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      case '\t':
-        out += "\\t";
-        break;
-      case '\r':
-        out += "\\r";
-        break;
-      default:
-        if (c < 0x20)
-          out += fmt::format("\\u{:04x}", c);
-        else
-          out += ch;
-    }
-  }
-  return out + "\"";
-}
-
-/// `phase_order`: for the top level, write [phases] in this order (the file's) rather than sorted.
-void write_json(const toml::node& n, int indent, std::string& out,
-                const std::vector<PhaseConfig>* phase_order = nullptr) {
-  const std::string pad(static_cast<std::size_t>(indent + 2), ' ');
-  const std::string close_pad(static_cast<std::size_t>(indent), ' ');
-  if (const auto* t = n.as_table()) {
-    if (t->empty()) {
-      out += "{}";
-      return;
-    }
-    out += "{\n";
-    bool first = true;
-    for (auto&& [k, v] : *t) {
-      out += (first ? "" : ",\n") + pad + json_string(k.str()) + ": ";
-      first = false;
-      if (phase_order && k.str() == "phases" && v.is_table()) {
-        // The phases object in file order (= phase index) rather than sorted by name.
-        const toml::table& phases = *v.as_table();
-        const std::string ppad(static_cast<std::size_t>(indent + 4), ' ');
-        out += "{\n";
-        for (std::size_t p = 0; p < phase_order->size(); ++p) {
-          const std::string& name = (*phase_order)[p].name;
-          out += (p ? ",\n" : "") + ppad + json_string(name) + ": ";
-          write_json(*phases.get(name), indent + 4, out);
-        }
-        out += "\n" + pad + "}";
-      } else {
-        write_json(v, indent + 2, out);
-      }
-    }
-    out += "\n" + close_pad + "}";
-  } else if (const auto* a = n.as_array()) {
-    // Arrays of numbers (vectors) on one line, arrays of tables one element per line.
-    const bool flat = std::all_of(
-        a->begin(), a->end(), [](const toml::node& e) { return !e.is_table() && !e.is_array(); });
-    if (a->empty()) {
-      out += "[]";
-      return;
-    }
-    out += flat ? "[" : "[\n";
-    for (std::size_t i = 0; i < a->size(); ++i) {
-      if (i) out += flat ? ", " : ",\n";
-      if (!flat) out += pad;
-      write_json(*a->get(i), indent + 2, out);
-    }
-    out += flat ? "]" : "\n" + close_pad + "]";
-  } else if (const auto* s = n.as_string()) {
-    out += json_string(s->get());
-  } else if (const auto* i = n.as_integer()) {
-    out += fmt::format("{}", i->get());
-  } else if (const auto* f = n.as_floating_point()) {
-    const double v = f->get();
-    // Finite after validation; keep a decimal point so that readers see a float.
-    std::string num = std::isfinite(v) ? fmt::format("{}", v) : std::string("null");
-    if (std::isfinite(v) && num.find_first_of(".eEn") == std::string::npos) num += ".0";
-    out += num;
-  } else if (const auto* b = n.as_boolean()) {
-    out += b->get() ? "true" : "false";
-  } else {
-    // Dates and times cannot pass validation; written as TOML text for completeness.
-    std::ostringstream os;
-    n.visit([&](auto&& v) {
-      if constexpr (toml::is_date<decltype(v)> || toml::is_time<decltype(v)> ||
-                    toml::is_date_time<decltype(v)>)
-        os << v;
-    });
-    out += json_string(os.str());
-  }
-}
-
 SceneConfig build(toml::table& root, const std::string& source,
                   const std::vector<std::string>& overrides) {
   for (const std::string& o : overrides) apply_override(root, o);
@@ -1107,7 +1019,7 @@ SceneConfig build(toml::table& root, const std::string& source,
   check_block_wall_overlaps(ctx, root, cfg);
 
   cfg.resolved_json.clear();
-  write_json(root, 0, cfg.resolved_json, &cfg.phases);
+  write_config_json(root, 0, cfg.resolved_json, &cfg.phases);
   cfg.resolved_json += "\n";
   toml::table physics = root;
   physics.erase("checkpoint");
@@ -1115,7 +1027,7 @@ SceneConfig build(toml::table& root, const std::string& source,
     time->erase("end");
     time->erase("progress_interval");
   }
-  write_json(physics, 0, cfg.physics_json, &cfg.phases);
+  write_config_json(physics, 0, cfg.physics_json, &cfg.phases);
   return cfg;
 }
 

@@ -8,21 +8,17 @@
 #include <sph/core/methods.hpp>
 #include <sph/core/types.hpp>
 #include <sph/eos/tait.hpp>
-#include <sph/rheology/drucker_prager.hpp>
-#include <sph/rheology/herschel_bulkley_papanastasiou.hpp>
+#include <sph/rheology/constitutive_models.hpp>
 #include <sph/rheology/vand_suspension.hpp>
+#include <variant>
 #include <vector>
 
 namespace sph {
 
-/// The rheology of one phase: Newtonian (viscosity mu), or HBP with a constant or a
-/// Drucker-Prager yield stress.
+/// The rheology of one phase: its constitutive model (rheology/constitutive_models.hpp) and, for
+/// a per-particle (HBP) model, the sediment-bed properties the apparent-viscosity pass uses.
 struct PhaseRheology {
-  bool hbp = false;
-  HerschelBulkleyPapanastasiou hb;  ///< used when hbp
-  bool drucker_prager = false;      ///< yield stress from DP (else the constant tau_y)
-  DruckerPrager dp;
-  Real tau_y = 0;        ///< [Pa] constant yield stress
+  Rheology law;          ///< the constitutive model
   Real p_eff_floor = 0;  ///< [Pa] lower bound of the effective pressure (bed-surface noise)
   Real porosity = 0;     ///< [-] pore volume fraction of a saturated sediment particle
   /// Suspension of entrained sediment (scenes with pore water): a particle whose kernel-weighted
@@ -30,9 +26,22 @@ struct PhaseRheology {
   bool suspension = false;
   Real suspension_fraction = 0.5;  ///< [-]
   VandSuspension vand;
-  /// Yield stress [Pa] at mean effective pressure p_eff [Pa].
-  Real yield_stress(Real p_eff) const noexcept {
-    return drucker_prager ? dp.yield_stress(p_eff) : tau_y;
+
+  /// True if the model needs the per-particle apparent viscosity (HBP).
+  bool per_particle() const noexcept {
+    return std::visit([](const auto& m) { return m.per_particle; }, law);
+  }
+  /// True if its yield stress depends on the effective pressure of a saturated bed (sediment).
+  bool effective_pressure() const noexcept {
+    return std::visit([](const auto& m) { return m.effective_pressure; }, law);
+  }
+  /// True if, entrained in pore water, it becomes a Vand suspension (the HBP sediments).
+  bool suspends() const noexcept {
+    return std::visit([](const auto& m) { return m.suspends; }, law);
+  }
+  /// The largest apparent viscosity it can have [Pa s].
+  Real eta_max() const noexcept {
+    return std::visit([](const auto& m) { return m.eta_max(); }, law);
   }
 };
 
@@ -57,7 +66,7 @@ struct Model {
   static constexpr Real h_ratio_max = 1.1;  ///< evolving h is clamped to [h / 1.1, 1.1 h]
 
   /// True if phase k is a sediment (Drucker-Prager) phase.
-  bool is_sediment(int k) const noexcept { return rheology[k].hbp && rheology[k].drucker_prager; }
+  bool is_sediment(int k) const noexcept { return rheology[k].effective_pressure(); }
   /// True if a sediment phase sits in pore water (the effective pressure needs the pore model).
   bool saturated_sediment() const noexcept {
     if (pore_phase < 0) return false;
@@ -75,7 +84,7 @@ struct Model {
   /// True if any phase needs the per-particle apparent viscosity (HBP).
   bool non_newtonian() const noexcept {
     for (const auto& r : rheology)
-      if (r.hbp) return true;
+      if (r.per_particle()) return true;
     return false;
   }
   /// True if any phase is integrated with the implicit viscous solve.
@@ -91,7 +100,8 @@ struct Model {
   Real max_kinematic_viscosity() const noexcept {
     Real nu = 0;
     for (std::size_t k = 0; k < mu.size(); ++k) {
-      const Real eta = (k < rheology.size() && rheology[k].hbp) ? rheology[k].hb.eta_max : mu[k];
+      const Real eta =
+          (k < rheology.size() && rheology[k].per_particle()) ? rheology[k].eta_max() : mu[k];
       nu = std::max(nu, eta / eos[k].rho0);
     }
     return nu;

@@ -69,9 +69,9 @@ struct PhaseConfig {
   Real rho0 = 1000.0;                  ///< [kg/m^3] reference density, (0, 1e5]
   Real c0 = 20.0;                      ///< [m/s] numerical speed of sound, (0, 1e5]
   Real dynamic_viscosity = 1e-3;       ///< [Pa s] mu (hbp: consistency K [Pa s^n]), [0, 1e6]
-  std::string rheology = "newtonian";  ///< "newtonian" | "hbp"
-  // rheology = "hbp" only:
-  Real power_index = 1;                            ///< [-] n, [0.2, 2]
+  std::string rheology = "newtonian";  ///< "newtonian" | "hbp" | "carreau"
+  // rheology = "hbp" (and power_index for "carreau") only:
+  Real power_index = 1;                            ///< [-] n, [0.2, 2] (carreau: [0.2, 1])
   Real papanastasiou_m = 100;                      ///< [s] m, [0, 1e6]
   Real viscosity_cap = 0;                          ///< [Pa s] eta_max, required for hbp, (0, 1e9]
   std::string yield_criterion = "drucker_prager";  ///< "drucker_prager" | "constant"
@@ -86,6 +86,9 @@ struct PhaseConfig {
   std::string suspension_viscosity = "vand";  ///< "vand" | "none" (scenes with pore water)
   Real suspension_fraction = 0.5;             ///< [-] kernel sediment fraction below which
                                               ///< a particle is suspended, [0, 1]
+  // rheology = "carreau" only (dynamic_viscosity is the zero-shear viscosity eta_0):
+  Real carreau_time = 1;        ///< [s] relaxation time lambda, (0, 1e6]
+  Real viscosity_infinite = 0;  ///< [Pa s] eta_inf, [0, dynamic_viscosity]
 };
 
 /// [[blocks]]: a rectangle filled with fluid particles on a dx lattice.

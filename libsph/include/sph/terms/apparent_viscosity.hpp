@@ -15,27 +15,30 @@
 
 namespace sph {
 
-/// `pore`: the column pore-pressure model, updated this evaluation (nullptr in dry scenes).
-template <int D, class K>
-void apparent_viscosity(const CellGrid<D>& grid, Particles<D>& p, const K& W, const Model<D>& model,
-                        const PorePressureColumns<D>* pore = nullptr) {
+/// The particles of phase `ph`, whose constitutive model is `law` (one type of Rheology).
+template <int D, class K, class Law>
+void phase_apparent_viscosity(const CellGrid<D>& grid, Particles<D>& p, const K& W,
+                              const Model<D>& model, int ph, const Law& law,
+                              const PorePressureColumns<D>* pore) {
   const Index n = p.size();
   const bool stress = p.has_stress();  // the strain-rate operator needs tau from the same gv
   const bool write_peff = p.has_effective_pressure();
+  const PhaseRheology& r = model.rheology[ph];
+  const Real mu = model.mu[ph];
+  constexpr bool hbp = Law::per_particle;
+  const bool suspension = hbp && r.suspension;
   // Dynamic chunks: only the non-Newtonian particles do work here, and a bed lies in one part
   // of the Morton order (each particle is computed alone: the result does not depend on it).
 #pragma omp parallel for schedule(dynamic, 256)
   for (Index i = 0; i < n; ++i) {
-    if (!p.is_fluid(i)) continue;
-    const int ph = p.phase[i];
-    const PhaseRheology& r = model.rheology[ph];
-    if (!r.hbp && !stress) {
-      p.eta[i] = model.mu[ph];
+    if (!p.is_fluid(i) || p.phase[i] != ph) continue;
+    if (!hbp && !stress) {
+      p.eta[i] = mu;
       continue;
     }
     // One neighbour pass for the velocity gradient and the sediment fraction.
-    const auto gf = velocity_gradient_and_fraction(grid, p, W, i, r.hbp && r.suspension ? ph : -1);
-    const Real phi = r.hbp && r.suspension ? gf.fraction : Real(1);
+    const auto gf = velocity_gradient_and_fraction(grid, p, W, i, suspension ? ph : -1);
+    const Real phi = suspension ? gf.fraction : Real(1);
     const bool suspended = phi < r.suspension_fraction;
     if (suspended) {
       p.eta[i] = r.vand.viscosity((1 - r.porosity) * phi);
@@ -44,18 +47,31 @@ void apparent_viscosity(const CellGrid<D>& grid, Particles<D>& p, const K& W, co
     }
     const Mat<D>& gv = gf.gv;
     const Mat<D> e = deviatoric_strain_rate(gv);
-    if (!suspended && r.hbp) {
+    if (!suspended && hbp) {
       const Real gdot = shear_rate(e, -gv.trace() / 3);
       Real p_eff = p.p[i];
-      if (pore && r.drucker_prager) p_eff -= pore->pore_pressure(p.x[i]);
+      if (Law::effective_pressure && pore) p_eff -= pore->pore_pressure(p.x[i]);
       p_eff = std::max(p_eff, r.p_eff_floor);
       if (write_peff) p.p_eff[i] = p_eff;
-      p.eta[i] = r.hb.eta(gdot, r.yield_stress(p_eff));
+      p.eta[i] = law.eta(gdot, p_eff);
     } else if (!suspended) {
-      p.eta[i] = model.mu[ph];
+      p.eta[i] = mu;
     }
     if (stress) p.tau[i] = (2 * p.eta[i]) * e;
   }
+}
+
+/// `pore`: the column pore-pressure model, updated this evaluation (nullptr in dry scenes). Each
+/// phase's model is visited once, outside the particle loop.
+template <int D, class K>
+void apparent_viscosity(const CellGrid<D>& grid, Particles<D>& p, const K& W, const Model<D>& model,
+                        const PorePressureColumns<D>* pore = nullptr) {
+  for (std::size_t k = 0; k < model.rheology.size(); ++k)
+    std::visit(
+        [&](const auto& law) {
+          phase_apparent_viscosity(grid, p, W, model, static_cast<int>(k), law, pore);
+        },
+        model.rheology[k].law);
 }
 
 }  // namespace sph
