@@ -105,6 +105,13 @@ RunSummary drive(Sim& sim, const SceneConfig& cfg, const DriveOptions& opt,
       in_interval = d.get<std::uint8_t>("run.in_interval") != 0;
       if (in_interval) t_next = interval_end();
     }
+    // A checkpoint without the sampling position (from a build before the driver), or one that
+    // does not fit the sampling: the samples continue from the grid point before now.
+    if (opt.sample_interval > 0 && !(grid_time() > sim.time() + eps)) {
+      sample_k =
+          static_cast<long>(std::floor((sim.time() - cfg.time.start) / opt.sample_interval + 1e-9));
+      in_interval = false;
+    }
     for (const auto& o : observers)
       if (o.restore) o.restore(d);
     folder = std::make_unique<RunFolder>(cfg, opt.output_dir, opt.command_line, p.size(), &st);
