@@ -23,7 +23,6 @@ declare -A allowed=(
   [libsph/src/scene/config.cpp]=1046
   [apps/convergence.cpp]=831
   [tests/unit/test_config.cpp]=711
-  [apps/scour_sweep.cpp]=661
 )
 while read -r n f; do
   [ "$f" = total ] && continue
@@ -48,5 +47,5 @@ bad=$(grep -rln 'w\[c\] = std::max\|w\[k\] = std::max' apps | grep -v '^apps/com
 bad=$(grep -rln 'occupied\[' libsph apps | grep -v '^libsph/include/sph/diag/front.hpp$')
 [ -z "$bad" ] || { echo "FAIL a front detector outside sph/diag/front.hpp: $bad"; fail=1; }
 
-[ $fail -eq 0 ] && echo "ok structure: core free of physics, no apps/ in libsph, files within 600 lines (4 listed to split), one driver, one table printer, one front detector"
+[ $fail -eq 0 ] && echo "ok structure: core free of physics, no apps/ in libsph, files within 600 lines (3 listed to split), one driver, one table printer, one front detector"
 exit $fail

@@ -1,0 +1,109 @@
+#pragma once
+/// scour_sweep's cases on disk: a case (its overrides and scene hash), the folders it lives in,
+/// what its folder holds (ok, failed, stale, incomplete, missing) and the lock that keeps two
+/// sweeps sharing an output folder from running it at once.
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <sph/scene/sweep_config.hpp>
+#include <string>
+#include <vector>
+
+#include "json_reader.hpp"
+
+namespace sweep {
+
+namespace fs = std::filesystem;
+
+/// One case, ready to run: its scene overrides and the hash of its resolved scene.
+struct Case {
+  sph::SweepCase c;
+  std::vector<std::string>
+      sets;                 ///< the sweep's overrides, then the command line's, then hb, rho_s
+  std::string config_hash;  ///< FNV-1a of the resolved scene (docs/config.md's run.json)
+};
+
+struct Folders {
+  fs::path out;
+  fs::path final_dir(const Case& k) const { return out / k.c.folder; }
+  fs::path partial_dir(const Case& k) const { return out / (k.c.folder + ".partial"); }
+  fs::path lock_file(const Case& k) const { return out / ".locks" / (k.c.folder + ".lock"); }
+};
+
+/// What a case folder holds. "ok": finished with this sweep's settings; "failed": bridge_scour
+/// exited non-zero; "stale": finished with other settings; "incomplete": a run was killed (or
+/// runs now); "missing": never started.
+struct CaseState {
+  std::string status = "missing";
+  int exit_code = -1;
+  double runtime_s = NAN;
+  std::unique_ptr<sweep::Json> summary;
+};
+
+inline CaseState case_state(const Folders& f, const Case& k) {
+  CaseState s;
+  const fs::path dir = f.final_dir(k);
+  std::error_code ec;
+  if (!fs::exists(dir, ec)) {
+    if (fs::exists(f.partial_dir(k), ec)) s.status = "incomplete";
+    return s;
+  }
+  const auto st = sweep::read_json_file((dir / "status.json").string());
+  if (!st) {
+    s.status = "incomplete";
+    return s;
+  }
+  const sweep::Json* status = st->get("status");
+  const sweep::Json* code = st->get("exit_code");
+  const sweep::Json* rt = st->get("runtime_s");
+  const sweep::Json* hash = st->get("config_hash");
+  if (code && code->is_number()) s.exit_code = static_cast<int>(code->number);
+  if (rt && rt->is_number()) s.runtime_s = rt->number;
+  if (!status || status->string != "ok") {
+    s.status = "failed";
+    return s;
+  }
+  if (!hash || hash->string != k.config_hash) {
+    s.status = "stale";
+    return s;
+  }
+  s.summary = sweep::read_json_file((dir / "summary.json").string());
+  const auto run = sweep::read_json_file((dir / "run.json").string());
+  const sweep::Json* completed = run ? run->get("completed") : nullptr;
+  s.status = s.summary && completed && completed->is_true() ? "ok" : "incomplete";
+  return s;
+}
+
+/// An exclusive lock on the case (flock on OUT/FOLDER.lock), so that two sweeps sharing OUT never
+/// run the same case at once. Released when the object goes.
+class CaseLock {
+ public:
+  explicit CaseLock(const fs::path& file) {
+    std::error_code ec;
+    fs::create_directories(file.parent_path(), ec);
+    fd_ = open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) return;  // no lock possible (read-only folder): the run itself will say
+    if (flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      held_elsewhere_ = errno == EWOULDBLOCK;
+      close(fd_);
+      fd_ = -1;
+    }
+  }
+  ~CaseLock() {
+    if (fd_ >= 0) close(fd_);
+  }
+  CaseLock(const CaseLock&) = delete;
+  CaseLock& operator=(const CaseLock&) = delete;
+  bool held_elsewhere() const noexcept { return held_elsewhere_; }
+
+ private:
+  int fd_ = -1;
+  bool held_elsewhere_ = false;
+};
+
+}  // namespace sweep
