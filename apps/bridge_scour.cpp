@@ -207,8 +207,8 @@ int run(const sph::SceneConfig& cfg, const Options& opt, const K& kernel) {
       }
   };
 
-  // Checkpoints: the driver's (particles, run folder, sampling position) and the time-averaged
-  // diagnostics and the history, so a resumed run continues every output bit for bit.
+  // Checkpoints: the driver's (particles, run folder) and the time-averaged diagnostics and the
+  // history, so a resumed run continues every output bit for bit.
   using Sim = sph::Simulation<2, K>;
   sph::Observer<Sim> obs;
   obs.sample = [&](Sim&) { sample(); };

@@ -65,14 +65,7 @@ RunResult run_with(const Scene& scene, const Options& opt, const std::string& di
   sph::Observer<Sim> o;
   o.sample = [&](Sim& s) { sample(s.time(), s.particles()); };
   if (done) o.done = [&](const Sim&) { return done(); };
-  const sph::RunSummary s = sph::drive(sim, scene.cfg, d, {o});
-  RunResult r;
-  r.steps = s.steps;
-  r.particles = s.particles;
-  r.end_time = s.end_time;
-  r.wall_time = s.wall_time;
-  r.snapshots = s.snapshots;
-  return r;
+  return sph::drive(sim, scene.cfg, d, {o});
 }
 
 }  // namespace
@@ -104,9 +97,8 @@ PhaseMass phase_mass(const sph::Particles<2>& p, std::size_t phases) {
   PhaseMass out;
   std::vector<Real> scratch;
   for (std::size_t k = 0; k < phases; ++k) {
-    Index n = 0;
-    out.mass.push_back(sph::phase_mass(p, static_cast<int>(k), scratch, &n));
-    out.count.push_back(static_cast<long>(n));
+    out.mass.push_back(sph::phase_mass(p, static_cast<int>(k), scratch));
+    out.count.push_back(static_cast<long>(scratch.size()));  // the phase's particles
   }
   return out;
 }

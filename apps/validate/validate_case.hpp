@@ -10,6 +10,7 @@
 #include <sph/io/text_output.hpp>
 #include <sph/particles/particles.hpp>
 #include <sph/scene/config.hpp>
+#include <sph/scene/run.hpp>
 #include <sph/scene/run_folder.hpp>
 #include <stdexcept>
 #include <string>
@@ -69,13 +70,8 @@ std::string shortest(double v);
 // --- running -------------------------------------------------------------------------------
 
 /// What a run did: steps, particles (fluid and wall), where it ended, its cost.
-struct RunResult {
-  long steps = 0;
-  Index particles = 0;
-  Real end_time = 0;     ///< [s]
-  double wall_time = 0;  ///< [s]
-  int snapshots = 0;
-};
+/// A case's run: steps, particles, end time, wall time, snapshots (the driver's summary).
+using RunResult = sph::RunSummary;
 using Sampler = std::function<void(Real time, const sph::Particles<2>& p)>;
 /// A run of one scene into its run folder `dir`, stopping exactly at t_start + k * interval
 /// (k = 0, 1, ...) and at the end time to call `sample(sim_time, particles)`; if `done` is given

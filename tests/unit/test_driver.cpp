@@ -114,6 +114,8 @@ TEST_CASE("driver: an observer that is done ends the run there, completed", "[dr
   CHECK(std::abs(s.end_time - 0.04) < 1e-12);
 }
 
+// The driver keeps nothing of its sampling in checkpoints (the next sample time follows from the
+// time), so this also covers checkpoints of builds before it.
 TEST_CASE("driver: stopped by max_steps and resumed, observers continue bit for bit", "[driver]") {
   const auto cfg = parse_scene_config(column, "column");
   const CubicSpline<2> W(cfg.h());
@@ -147,44 +149,4 @@ TEST_CASE("driver: stopped by max_steps and resumed, observers continue bit for 
   REQUIRE(resumed.times.size() == straight.times.size());
   CHECK(resumed.times == straight.times);
   CHECK(resumed.speed_sums == straight.speed_sums);  // the same states, bit for bit
-}
-
-TEST_CASE("driver: a checkpoint without the sampling position resumes on the sample grid",
-          "[driver]") {
-  // Checkpoints written before the driver (bridge_scour's own loop) have no run.sample: the
-  // samples must go on at the grid points after the checkpoint, as in the uninterrupted run.
-  const auto cfg = parse_scene_config(column, "column");
-  const CubicSpline<2> W(cfg.h());
-  DriveOptions opt;
-  opt.progress = false;
-  opt.sample_interval = 0.007;
-  Recorder straight, resumed;
-  long steps = 0;
-  {
-    Sim sim(cfg, W);
-    opt.output_dir = fresh_dir("grid_straight");
-    steps = drive(sim, cfg, opt, {straight.observer()}).steps;
-  }
-  opt.output_dir = fresh_dir("grid_resumed");
-  {
-    Sim sim(cfg, W);
-    opt.max_steps = steps / 3;
-    REQUIRE(drive(sim, cfg, opt, {resumed.observer()}).stopped);
-  }
-  const auto ck = io::list_checkpoints(opt.output_dir + "/checkpoints").back();
-  const io::CheckpointData d = io::read_checkpoint(ck);
-  io::CheckpointData old;
-  for (const auto& [name, bytes] : d.records())
-    if (name != "run.sample" && name != "run.in_interval")
-      old.put_bytes(name, bytes.data(), bytes.size());
-  io::write_checkpoint(ck, old);
-  resumed = Recorder{};
-  {
-    Sim sim(cfg, W);
-    opt.max_steps = -1;
-    opt.resume = true;
-    CHECK(drive(sim, cfg, opt, {resumed.observer()}).steps == steps);
-  }
-  CHECK(resumed.times == straight.times);
-  CHECK(resumed.speed_sums == straight.speed_sums);
 }

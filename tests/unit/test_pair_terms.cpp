@@ -28,7 +28,7 @@ constexpr Real rho_i = 1003.0, rho_j = 998.5, m_i = 0.0251, m_j = 0.0249;
 
 TEST_CASE("pair terms: pressure conserves momentum pairwise", "[pair_terms]") {
   const Real p_i = 4.2e3, p_j = 1.7e3;
-  CHECK(pressure_pair_coefficient(p_i, p_j) == -(p_i + p_j));
+  CHECK(pressure_pair_coefficient(p_i, p_j) == -5.9e3);  // [Pa] both pressures push
   // a_i = m_j / (rho_i rho_j) F coef x_ij, a_j the same with x_ji = -x_ij: m_i a_i + m_j a_j = 0.
   const Real c = pressure_pair_coefficient(p_i, p_j);
   const Real ai = m_j / (rho_i * rho_j) * F * c * dx;
@@ -102,5 +102,8 @@ TEST_CASE("pair terms: density diffusion leaves a hydrostatic pair alone (Fourta
 }
 
 TEST_CASE("pair terms: gravity is added to the pair sum", "[pair_terms]") {
-  CHECK(with_gravity(0.25, -9.81) == 0.25 - 9.81);
+  // At hydrostatic rest the pair sum (+9.81 m/s^2, upward) cancels g; without pair forces a
+  // particle falls at g.
+  CHECK(with_gravity(9.81, -9.81) == 0);
+  CHECK(with_gravity(0, -9.81) == -9.81);
 }

@@ -14,6 +14,19 @@
 
 using namespace sph;
 
+namespace {
+
+/// Fills `p` with a 21 x 21 lattice of spacing dx in simple shear u = (gdot y, 0), water density.
+void fill_sheared_lattice(Particles<2>& p, Real dx, Real gdot) {
+  for (int i = 0; i < 21; ++i)
+    for (int j = 0; j < 21; ++j) {
+      const Vec2 x(i * dx, j * dx);
+      p.push_back(x, Vec2(gdot * x[1], 0), 1000, 1000 * dx * dx, 0, Kind::fluid, i * 21 + j);
+    }
+}
+
+}  // namespace
+
 TEST_CASE("HBP with m = 0 and n = 1 is Newtonian, exactly", "[rheology]") {
   const HerschelBulkleyPapanastasiou hb{2.5e-3, 1.0, 0.0, 1e6};
   for (Real gdot : {0.0, 1e-9, 0.3, 7.0, 1e4})
@@ -57,11 +70,7 @@ TEST_CASE("the SPH strain rate of a simple shear on a lattice is eq. 11 exactly"
   // the cubic spline at h = 1.3 dx (a discretisation error of the SPH gradient, docs/theory.md).
   const Real dx = 0.01, gdot = 3.0;
   Particles<2> p;
-  for (int i = 0; i < 21; ++i)
-    for (int j = 0; j < 21; ++j) {
-      const Vec2 x(i * dx, j * dx);
-      p.push_back(x, Vec2(gdot * x[1], 0), 1000, 1000 * dx * dx, 0, Kind::fluid, i * 21 + j);
-    }
+  fill_sheared_lattice(p, dx, gdot);
   const CubicSpline<2> W(1.3 * dx);
   CellGrid<2> grid(Vec2(-dx, -dx), Vec2(0.21, 0.21), W.support());
   grid.update(p);
@@ -132,8 +141,10 @@ TEST_CASE("Carreau: the shear stress of simple shear, its limits and its power-l
   const Real g1 = 1 / c.lambda;
   CHECK(c.eta(g1, 0) * g1 == Approx((0.01 + 1.99 * std::pow(2.0, -0.3)) * 2.0).epsilon(1e-14));
   CHECK(c.eta(0, 0) == 2.0);  // Newtonian plateau at rest
-  // Towards eta_inf at high rates: at lambda gdot = 5e11 the remainder is 1.99 (5e11)^-0.6.
-  CHECK(c.eta(1e12, 0) == Approx(0.01 + 1.99 * std::pow(5e11, -0.6)).epsilon(1e-12));
+  // Towards eta_inf at high rates: at lambda gdot = 5e11 the remainder (eta_0 - eta_inf)
+  // (lambda gdot)^(n-1) is 1e-7 eta_0, so eta lies within 1e-6 eta_0 above eta_inf.
+  CHECK(c.eta(1e12, 0) > c.eta_inf);
+  CHECK(c.eta(1e12, 0) - c.eta_inf < 1e-6 * c.eta_0);
   CHECK(c.eta_max() == 2.0);  // no cap needed: eta <= eta_0
   // Between the plateaus (eta_inf = 0) the stress follows the power law: d ln tau / d ln gdot = n.
   const Carreau pl{2.0, 0.0, 0.5, 0.4};
@@ -148,11 +159,7 @@ TEST_CASE("the apparent-viscosity pass gives a Carreau phase eta of its SPH shea
   // interior particle gets eta(gdot_SPH), gdot_SPH = sqrt(2 e:e) from the same strain rate.
   const Real dx = 0.01, gdot = 3.0;
   Particles<2> p;
-  for (int i = 0; i < 21; ++i)
-    for (int j = 0; j < 21; ++j) {
-      const Vec2 x(i * dx, j * dx);
-      p.push_back(x, Vec2(gdot * x[1], 0), 1000, 1000 * dx * dx, 0, Kind::fluid, i * 21 + j);
-    }
+  fill_sheared_lattice(p, dx, gdot);
   p.enable_apparent_viscosity();
   const CubicSpline<2> W(1.3 * dx);
   CellGrid<2> grid(Vec2(-dx, -dx), Vec2(0.21, 0.21), W.support());

@@ -688,17 +688,11 @@ void read_phases(const Context& ctx, toml::table& root, SceneConfig& cfg) {
     p.c0 = t.real("c0", std::nullopt, left_open(0, 1e5), "m/s");
     p.dynamic_viscosity = t.real("dynamic_viscosity", 1e-3, closed(0, 1e6), "Pa s");
     p.rheology = t.choice("rheology", {"newtonian", "hbp", "carreau"});
-    static const char* const hbp_keys[] = {
-        "power_index",     "papanastasiou_m",      "viscosity_cap",
-        "yield_criterion", "yield_stress",         "friction_angle",
-        "cohesion",        "dp_matching",          "effective_pressure_floor",
-        "porosity",        "suspension_viscosity", "suspension_fraction"};
-    static const char* const carreau_keys[] = {"power_index", "carreau_time", "viscosity_infinite"};
-    const auto only_for = [&](const char* k, const char* rheology) {
+    const auto only_for = [&](const char* k, const char* rheologies) {
       if (const toml::node* n = tbl->get(k))
         ctx.fail(n, path + "." + k,
-                 fmt::format("{}.{} applies only to rheology = \"{}\" (this phase is \"{}\")", path,
-                             k, rheology, p.rheology));
+                 fmt::format("{}.{} applies only to rheology = {} (this phase is \"{}\")", path, k,
+                             rheologies, p.rheology));
     };
     if (p.rheology == "hbp") {
       p.power_index = t.real("power_index", 1.0, closed(0.2, 2.0), "");
@@ -714,21 +708,26 @@ void read_phases(const Context& ctx, toml::table& root, SceneConfig& cfg) {
       p.porosity = t.real("porosity", 0.4, closed(0, 0.9), "");
       p.suspension_viscosity = t.choice("suspension_viscosity", {"vand", "none"});
       p.suspension_fraction = t.real("suspension_fraction", 0.5, closed(0, 1), "");
-      for (const char* k : carreau_keys)
-        if (std::string(k) != "power_index") only_for(k, "carreau");
     } else if (p.rheology == "carreau") {
       p.power_index = t.real("power_index", 0.5, closed(0.2, 1.0), "");
       p.carreau_time = t.real("carreau_time", 1.0, left_open(0, 1e6), "s");
       p.viscosity_infinite =
           t.real("viscosity_infinite", 0.0, closed(0, p.dynamic_viscosity), "Pa s");
-      for (const char* k : hbp_keys)
-        if (std::string(k) != "power_index") only_for(k, "hbp");
-      p.effective_pressure_floor = 0;
-    } else {
-      for (const char* k : hbp_keys) only_for(k, "hbp");
-      for (const char* k : carreau_keys)
-        if (std::string(k) != "power_index") only_for(k, "carreau");
+      p.effective_pressure_floor = 0;  // no yield stress: p' enters only the p_eff output
     }
+    // A key of another rheology is an error (power_index is hbp's and carreau's).
+    static const char* const hbp_only[] = {"papanastasiou_m",    "viscosity_cap",
+                                           "yield_criterion",    "yield_stress",
+                                           "friction_angle",     "cohesion",
+                                           "dp_matching",        "effective_pressure_floor",
+                                           "porosity",           "suspension_viscosity",
+                                           "suspension_fraction"};
+    static const char* const carreau_only[] = {"carreau_time", "viscosity_infinite"};
+    if (p.rheology != "hbp")
+      for (const char* k : hbp_only) only_for(k, "\"hbp\"");
+    if (p.rheology != "carreau")
+      for (const char* k : carreau_only) only_for(k, "\"carreau\"");
+    if (p.rheology == "newtonian") only_for("power_index", "\"hbp\" or \"carreau\"");
     cfg.phases.push_back(std::move(p));
   }
   bool water = false;

@@ -42,17 +42,16 @@ Budget<D> fluid_budget(const Particles<D>& p, std::size_t phases, const Vec<D>& 
 
 /// Mass of the fluid particles of one phase [kg (/m in 2D)], summed over the sorted particle
 /// masses: independent of the particle order (which sorting and removal change), so bit-identical
-/// while no particle is lost or changed. `scratch` keeps the masses (no allocation once sized).
+/// while no particle is lost or changed. `scratch` keeps the phase's masses, sorted (its size is
+/// the phase's particle count; no allocation once sized).
 template <int D>
-Real phase_mass(const Particles<D>& p, int phase, std::vector<Real>& scratch,
-                Index* count = nullptr) {
+Real phase_mass(const Particles<D>& p, int phase, std::vector<Real>& scratch) {
   scratch.clear();
   for (Index i = 0; i < p.size(); ++i)
     if (p.is_fluid(i) && p.phase[i] == phase) scratch.push_back(p.m[i]);
   std::sort(scratch.begin(), scratch.end());
   Real m = 0;
   for (Real x : scratch) m += x;
-  if (count) *count = static_cast<Index>(scratch.size());
   return m;
 }
 

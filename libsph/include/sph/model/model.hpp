@@ -100,6 +100,7 @@ struct Model {
   Real max_kinematic_viscosity() const noexcept {
     Real nu = 0;
     for (std::size_t k = 0; k < mu.size(); ++k) {
+      // A Newtonian phase's viscosity is mu[k] (the pair tables read it there).
       const Real eta =
           (k < rheology.size() && rheology[k].per_particle()) ? rheology[k].eta_max() : mu[k];
       nu = std::max(nu, eta / eos[k].rho0);

@@ -25,6 +25,12 @@
 
 namespace sph {
 
+/// The first multiple of `every` after t + eps, counted from `start`: the driver's sample and
+/// checkpoint grids.
+inline Real next_multiple(Real t, Real start, Real every, Real eps) noexcept {
+  return start + (std::floor((t - start + eps) / every) + 1) * every;
+}
+
 /// What a client of the driver measures. Every hook is optional.
 template <class Sim>
 struct Observer {
@@ -71,18 +77,13 @@ RunSummary drive(Sim& sim, const SceneConfig& cfg, const DriveOptions& opt,
   const Real eps = 1e-9 * std::max(Real(1), std::abs(t_end));
   Index fluid0 = 0;
   for (Index i = 0; i < p.size(); ++i) fluid0 += p.is_fluid(i);
-  long sample_k = 0;  // samples taken on the grid time.start + k * sample_interval
-  Real t_next = 0;    // [s] the end of the current sampling interval
-  bool in_interval = false;
-  // The next grid sample, or an exact time before it, or time.end: from the current time and
-  // time.end, so that a resumed run with a later time.end samples on.
-  const auto grid_time = [&] {
-    return opt.sample_interval > 0
-               ? cfg.time.start + static_cast<Real>(sample_k + 1) * opt.sample_interval
-               : std::numeric_limits<Real>::infinity();
-  };
-  const auto interval_end = [&] {
-    Real t = std::min(t_end, grid_time());
+  // The next sample time: the next multiple of sample_interval from time.start, an exact time
+  // before it, or time.end. A function of the current time alone, so nothing of the sampling is
+  // kept in checkpoints, and a resumed run with a later time.end samples on.
+  const auto next_sample_time = [&] {
+    Real t = t_end;
+    if (opt.sample_interval > 0)
+      t = std::min(t, next_multiple(sim.time(), cfg.time.start, opt.sample_interval, eps));
     for (Real x : opt.exact_times)
       if (x > sim.time() + eps && x < t - eps) t = x;
     return t;
@@ -100,18 +101,6 @@ RunSummary drive(Sim& sim, const SceneConfig& cfg, const DriveOptions& opt,
     restore_simulation(d, sim);
     const RunFolderState st = load_run_folder(d);
     fluid0 = d.get<Index>("run.initial_fluid");
-    if (d.has("run.sample")) {
-      sample_k = d.get<long>("run.sample");
-      in_interval = d.get<std::uint8_t>("run.in_interval") != 0;
-      if (in_interval) t_next = interval_end();
-    }
-    // A checkpoint without the sampling position (from a build before the driver), or one that
-    // does not fit the sampling: the samples continue from the grid point before now.
-    if (opt.sample_interval > 0 && !(grid_time() > sim.time() + eps)) {
-      sample_k =
-          static_cast<long>(std::floor((sim.time() - cfg.time.start) / opt.sample_interval + 1e-9));
-      in_interval = false;
-    }
     for (const auto& o : observers)
       if (o.restore) o.restore(d);
     folder = std::make_unique<RunFolder>(cfg, opt.output_dir, opt.command_line, p.size(), &st);
@@ -130,8 +119,6 @@ RunSummary drive(Sim& sim, const SceneConfig& cfg, const DriveOptions& opt,
     save_simulation(d, sim);
     save_run_folder(d, folder->state());
     d.put("run.initial_fluid", fluid0);
-    d.put("run.sample", sample_k);
-    d.put("run.in_interval", static_cast<std::uint8_t>(in_interval));
     for (const auto& o : observers)
       if (o.save) o.save(d);
     s.checkpoint = write_run_checkpoint(ck_dir, sim.steps(), d, cfg.checkpoint.keep);
@@ -139,10 +126,8 @@ RunSummary drive(Sim& sim, const SceneConfig& cfg, const DriveOptions& opt,
   // Checkpoints by simulated time at the multiples of the interval, and by wall time.
   const Real every = opt.checkpoints ? cfg.checkpoint.interval : 0;
   const double wall_every = opt.checkpoints ? cfg.checkpoint.wall_interval : 0;
-  Real next_ck = std::numeric_limits<Real>::infinity();
-  if (every > 0)
-    next_ck =
-        cfg.time.start + (std::floor((sim.time() - cfg.time.start) / every + 1e-9) + 1) * every;
+  Real next_ck = every > 0 ? next_multiple(sim.time(), cfg.time.start, every, eps)
+                           : std::numeric_limits<Real>::infinity();
   auto last_ck_wall = clock::now();
 
   StepChecks checks(cfg, opt.output_dir, opt.program);
@@ -151,30 +136,23 @@ RunSummary drive(Sim& sim, const SceneConfig& cfg, const DriveOptions& opt,
   const auto t_loop0 = clock::now();
   long particle_steps = 0;
   while (sim.time() < t_end - eps) {
-    if (!in_interval) {  // the next sample time
-      t_next = interval_end();
-      in_interval = true;
+    const Real t_next = next_sample_time();  // after now + eps, so a step is due
+    if (opt.max_steps >= 0 && sim.steps() >= opt.max_steps) {
+      s.stopped = true;
+      break;
     }
-    if (sim.time() < t_next - eps) {
-      if (opt.max_steps >= 0 && sim.steps() >= opt.max_steps) {
-        s.stopped = true;
-        break;
-      }
-      sim.step(t_next);
-      particle_steps += 2 * static_cast<long>(p.size());  // two force evaluations per step
-      if (opt.after_step) opt.after_step(p, sim.steps());
-      checks.after_step(p, sim.model(), step_state(sim), sim.last_limit_dt(), *folder, fluid0);
-      record();
-      progress.update(step_state(sim));
-      if (opt.stop && *opt.stop) {
-        s.stopped = true;
-        break;
-      }
+    sim.step(t_next);
+    particle_steps += 2 * static_cast<long>(p.size());  // two force evaluations per step
+    if (opt.after_step) opt.after_step(p, sim.steps());
+    checks.after_step(p, sim.model(), step_state(sim), sim.last_limit_dt(), *folder, fluid0);
+    record();
+    progress.update(step_state(sim));
+    if (opt.stop && *opt.stop) {
+      s.stopped = true;
+      break;
     }
     bool done = false;
     if (sim.time() >= t_next - eps) {
-      in_interval = false;
-      if (sim.time() >= grid_time() - eps) ++sample_k;
       for (const auto& o : observers)
         if (o.sample) o.sample(sim);
       for (const auto& o : observers) done = done || (o.done && o.done(sim));
@@ -183,7 +161,7 @@ RunSummary drive(Sim& sim, const SceneConfig& cfg, const DriveOptions& opt,
     if (sim.time() >= next_ck - eps || (wall_every > 0 && since >= wall_every)) {
       write_checkpoint();
       last_ck_wall = clock::now();
-      while (next_ck <= sim.time() + eps) next_ck += every;
+      if (every > 0) next_ck = next_multiple(sim.time(), cfg.time.start, every, eps);
     }
     if (done) break;
   }

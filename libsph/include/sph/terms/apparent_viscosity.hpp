@@ -26,7 +26,7 @@ void phase_apparent_viscosity(const CellGrid<D>& grid, Particles<D>& p, const K&
   const PhaseRheology& r = model.rheology[ph];
   const Real mu = model.mu[ph];
   constexpr bool hbp = Law::per_particle;
-  const bool suspension = hbp && r.suspension;
+  const bool suspension = r.suspension;  // set only for a model that suspends (make_model)
   // Dynamic chunks: only the non-Newtonian particles do work here, and a bed lies in one part
   // of the Morton order (each particle is computed alone: the result does not depend on it).
 #pragma omp parallel for schedule(dynamic, 256)
