@@ -33,6 +33,9 @@
 #include <sph/scene/run_folder.hpp>
 #include <sph/scene/simulation.hpp>
 
+#include "common/bridge_template.hpp"
+#include "common/command_line.hpp"
+
 #ifndef SPH_SOURCE_DIR
 #define SPH_SOURCE_DIR "."
 #endif
@@ -70,12 +73,14 @@ extern "C" void request_stop(int) { stop_requested = 1; }
 struct Window {
   Real from, to;
 };
-Window scour_window(const sph::BridgeConfig& b) { return {-b.deck_length, 2 * b.deck_length}; }
+Window scour_window(const sph::apps::BridgeConfig& b) {
+  return {-b.deck_length, 2 * b.deck_length};
+}
 
 /// The water's surge front downstream of the reservoir [m]: the binned front (sph::scan_front)
 /// from the gate, columns of width 2 dx, where the water surface stands higher than the tailwater
 /// by more than max(2 dx, 5% of the dam-break head).
-Real wave_front(const sph::Particles<2>& p, const sph::BridgeConfig& b, Real dx, int water,
+Real wave_front(const sph::Particles<2>& p, const sph::apps::BridgeConfig& b, Real dx, int water,
                 std::vector<Real>& top) {
   sph::FrontScan f;
   f.x_start = b.x_gate();
@@ -111,7 +116,7 @@ template <class K>
 int run(const sph::SceneConfig& cfg, const Options& opt, const K& kernel) {
   using clock = std::chrono::steady_clock;
   const auto t_wall0 = clock::now();
-  const sph::BridgeConfig& b = cfg.bridge;
+  const sph::apps::BridgeConfig b = sph::apps::bridge_config(cfg);
   const int water = cfg.phase_index(b.water_phase), sand = cfg.phase_index(b.sediment_phase);
   const Real dx = cfg.discretisation.dx;
   sph::Simulation<2, K> sim(cfg, kernel);
@@ -432,13 +437,15 @@ int main(int argc, char** argv) {
   opt.command_line = sph::joined_command_line(argc, argv);
   if (opt.end_time >= 0) opt.sets.push_back(fmt::format("time.end={:.17g}", opt.end_time));
   sph::SceneConfig cfg;
+  sph::apps::BridgeConfig bridge;
   try {
-    cfg = sph::load_scene_config(opt.config, opt.sets);
-    if (!cfg.bridge.enabled)
+    cfg = sph::apps::load_app_scene(opt.config, opt.sets);
+    bridge = sph::apps::bridge_config(cfg);
+    if (!bridge.enabled)
       throw sph::ConfigError(cfg.source, "bridge",
                              "bridge_scour needs a scene with a [bridge] table (see "
                              "configs/bridge_scour.toml)");
-    for (const std::string& ph : {cfg.bridge.water_phase, cfg.bridge.sediment_phase})
+    for (const std::string& ph : {bridge.water_phase, bridge.sediment_phase})
       if (cfg.phase_index(ph) < 0)
         throw sph::ConfigError(
             cfg.source, "bridge",
@@ -462,8 +469,8 @@ int main(int argc, char** argv) {
   int rc = 0;
   try {
     fmt::print("bridge_scour: {} -> {} (hb = {} m, rho_s = {} kg/m^3, dx = {} m, to t = {} s)\n",
-               opt.config, opt.output, cfg.bridge.opening_height,
-               cfg.phases[cfg.phase_index(cfg.bridge.sediment_phase)].rho0, cfg.discretisation.dx,
+               opt.config, opt.output, bridge.opening_height,
+               cfg.phases[cfg.phase_index(bridge.sediment_phase)].rho0, cfg.discretisation.dx,
                cfg.time.end);
     rc = sph::with_kernel<2>(cfg.discretisation.kernel, cfg.h(),
                              [&](const auto& W) { return run(cfg, opt, W); });

@@ -34,6 +34,9 @@
 #include <thread>
 #include <vector>
 
+#include "common/bridge_template.hpp"
+#include "common/command_line.hpp"
+#include "common/json.hpp"
 #include "common/table.hpp"
 #include "convergence/dp_list.hpp"
 #include "convergence/measure.hpp"
@@ -48,6 +51,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using convergence::kNaN;
+using sph::apps::Json;
 using clock_type = std::chrono::steady_clock;
 using sweep::env_int;
 using sweep::hms;
@@ -122,7 +126,8 @@ CaseDef make_case(const Options& opt) {
   c.scene = opt.config.empty() ? src + "/configs/" + c.name + ".toml" : opt.config;
   std::vector<std::string> sets = opt.sets;
   if (opt.end_time > 0) sets.push_back("time.end=" + shortest(opt.end_time));
-  const sph::SceneConfig cfg = sph::load_scene_config(c.scene, sets);
+  const sph::SceneConfig cfg = sph::apps::load_app_scene(c.scene, sets);
+  const sph::apps::BridgeConfig bridge = sph::apps::bridge_config(cfg);
   const double t_end = cfg.time.end;
   if (!cfg.output.snapshots)
     throw sph::ConfigError(
@@ -159,19 +164,19 @@ CaseDef make_case(const Options& opt) {
         "over its times within the run of (x_front_sim - x_front_exp), in m and over a = {} m",
         shortest(c.a));
   } else {
-    if (!cfg.bridge.enabled)
+    if (!bridge.enabled)
       throw sph::ConfigError(cfg.source, "bridge",
                              "the bridge_scour case needs a scene with a [bridge] table (see "
                              "configs/bridge_scour.toml)");
     c.front_time = opt.front_time > 0 ? opt.front_time : std::min(kBridgeFrontTime, t_end);
-    c.x_gate = cfg.bridge.x_gate();
-    c.tailwater = cfg.bridge.tailwater_depth;
-    c.head = cfg.bridge.reservoir_height;
-    c.water = cfg.phase_index(cfg.bridge.water_phase);
+    c.x_gate = bridge.x_gate();
+    c.tailwater = bridge.tailwater_depth;
+    c.head = bridge.reservoir_height;
+    c.water = cfg.phase_index(bridge.water_phase);
     if (c.water < 0)
       throw sph::ConfigError(
           cfg.source, "bridge.water_phase",
-          "names phase \"" + cfg.bridge.water_phase + "\", which is not in [phases]");
+          "names phase \"" + bridge.water_phase + "\", which is not in [phases]");
     const std::string ft = shortest(c.front_time);
     c.quantities = {{fmt::format("front_x_t{}s_m", ft), fmt::format("front x at t = {} s [m]", ft)},
                     {"max_scour_end_m", fmt::format("max scour at t = {} s [m]", shortest(t_end))}};
@@ -201,7 +206,7 @@ std::vector<Run> make_runs(const CaseDef& c, const Options& opt, const std::vect
     sets.push_back("discretisation.dx=" + shortest(dp));
     sets.insert(sets.end(), extra.begin(), extra.end());
     try {
-      return sph::load_scene_config(c.scene, sets);
+      return sph::apps::load_app_scene(c.scene, sets);
     } catch (const sph::ConfigError& e) {
       std::string what = message_of(e);
       const bool ladder = std::find(dps.begin(), dps.end(), dp) != dps.end();
@@ -486,65 +491,61 @@ std::string describe(const Study& st) {
   return text;
 }
 
-std::string study_json(const Study& st) {
-  sph::io::JsonObject j;
-  j.set("quantity", st.quantity.name).set("label", st.quantity.label).set("unit", "m");
-  j.set("available", st.available);
+/// A number for JSON: null where it is not finite (JSON has no NaN or infinity).
+Json num(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
+
+Json study_json(const Study& st) {
+  Json j = {{"quantity", st.quantity.name}, {"label", st.quantity.label}, {"unit", "m"}};
+  j["available"] = st.available;
   if (!st.available) {
-    j.set("why", st.why);
-    return j.str();
+    j["why"] = st.why;
+    return j;
   }
   const sph::ConvergenceStudy& s = st.s;
-  j.set_raw("dp_m", fmt::format("[{}, {}, {}]", st.h[0], st.h[1], st.h[2]));
-  const auto num = [](double v) { return std::isfinite(v) ? fmt::format("{}", v) : "null"; };
-  j.set_raw("values_m", fmt::format("[{}, {}, {}]", num(st.f[0]), num(st.f[1]), num(st.f[2])));
-  j.set("kind", sph::to_string(s.kind)).set("explanation", sph::explain(s.kind));
-  j.set("refinement_ratio_21", s.r21).set("refinement_ratio_32", s.r32);
-  j.set("difference_ratio_R", s.R);
-  j.set("constant_ratio", std::abs(s.r21 - s.r32) < 1e-9 * s.r21);
+  j["dp_m"] = {st.h[0], st.h[1], st.h[2]};
+  j["values_m"] = {num(st.f[0]), num(st.f[1]), num(st.f[2])};
+  j["kind"] = sph::to_string(s.kind);
+  j["explanation"] = sph::explain(s.kind);
+  j["refinement_ratio_21"] = num(s.r21);
+  j["refinement_ratio_32"] = num(s.r32);
+  j["difference_ratio_R"] = num(s.R);
+  j["constant_ratio"] = std::abs(s.r21 - s.r32) < 1e-9 * s.r21;
   if (s.kind == sph::ConvergenceKind::monotone)
-    j.set("observed_order", s.p);
+    j["observed_order"] = num(s.p);
   else
-    j.set("observed_order", "not defined (" + std::string(sph::to_string(s.kind)) + ")");
-  j.set("celik_iterations", s.iterations).set("order_by_bisection", s.bisection);
-  j.set("richardson_extrapolation_m", s.f_ext);
-  j.set("approximate_relative_error_21", s.e_a21).set("extrapolated_relative_error_21", s.e_ext21);
-  j.set("gci_fine_safety_factor", 1.25);
-  j.set("gci_fine_relative", s.gci_fine).set("gci_fine_m", s.gci_fine_abs);
-  j.set("half_range_m", s.half_range);
-  return j.str();
+    j["observed_order"] = "not defined (" + std::string(sph::to_string(s.kind)) + ")";
+  j["celik_iterations"] = s.iterations;
+  j["order_by_bisection"] = s.bisection;
+  j["richardson_extrapolation_m"] = num(s.f_ext);
+  j["approximate_relative_error_21"] = num(s.e_a21);
+  j["extrapolated_relative_error_21"] = num(s.e_ext21);
+  j["gci_fine_safety_factor"] = 1.25;
+  j["gci_fine_relative"] = num(s.gci_fine);
+  j["gci_fine_m"] = num(s.gci_fine_abs);
+  j["half_range_m"] = num(s.half_range);
+  return j;
 }
 
-std::string indent(const std::string& json) {
-  std::string out;
-  for (char ch : json) {
-    out += ch;
-    if (ch == '\n') out += "  ";
+Json run_json(const CaseDef& c, const Run& r) {
+  Json j = Json::object();
+  if (r.knob != "dp") {
+    j["knob"] = r.knob;
+    j["value"] = r.value;
   }
-  return out;
-}
-
-std::string json_list(const std::vector<std::string>& items) {
-  if (items.empty()) return "[]";
-  std::string out = "[\n";
-  for (std::size_t k = 0; k < items.size(); ++k)
-    out += "    " + indent(indent(items[k])) + (k + 1 < items.size() ? ",\n" : "\n");
-  return out + "  ]";
-}
-
-std::string run_json(const CaseDef& c, const Run& r) {
-  sph::io::JsonObject j;
-  if (r.knob != "dp") j.set("knob", r.knob).set("value", r.value);
-  j.set("dp_m", r.dp).set("folder", r.folder).set("status", r.status);
-  if (!r.reason.empty()) j.set("reason", r.reason);
-  j.set("particles", r.cost.particles).set("steps", r.cost.steps);
-  j.set("end_time_s", r.cost.end_time).set("wall_time_s", r.cost.wall_time);
-  j.set("particle_steps_per_s", r.cost.particle_steps_per_second());
+  j["dp_m"] = r.dp;
+  j["folder"] = r.folder;
+  j["status"] = r.status;
+  if (!r.reason.empty()) j["reason"] = r.reason;
+  j["particles"] = r.cost.particles;
+  j["steps"] = r.cost.steps;
+  j["end_time_s"] = num(r.cost.end_time);
+  j["wall_time_s"] = num(r.cost.wall_time);
+  j["particle_steps_per_s"] = num(r.cost.particle_steps_per_second());
   for (std::size_t k = 0; k < c.quantities.size(); ++k)
-    j.set(c.quantities[k].name, k < r.q.size() ? r.q[k] : kNaN);
+    j[c.quantities[k].name] = num(k < r.q.size() ? r.q[k] : kNaN);
   for (std::size_t k = 0; k < c.errors.size(); ++k)
-    j.set(c.errors[k].name, k < r.err.size() ? r.err[k] : kNaN);
-  return j.str();
+    j[c.errors[k].name] = num(k < r.err.size() ? r.err[k] : kNaN);
+  return j;
 }
 
 void write_csv(const std::string& path, const CaseDef& c, const std::vector<const Run*>& runs,
@@ -747,41 +748,28 @@ int main(int argc, char** argv) {
     write_csv((out / "convergence.csv").string(), c, lp, false);
     if (opt.knobs) write_csv((out / "knobs.csv").string(), c, kp, true);
 
-    sph::io::JsonObject j;
-    j.set("program", "convergence")
-        .set("version", sph::io::version())
-        .set("git_hash", sph::io::git_hash())
-        .set("command_line", opt.command_line)
-        .set("case", c.name)
-        .set("app", c.app)
-        .set("scene", c.scene)
-        .set("threads_per_run", threads);
-    std::string sets = "[";
-    for (std::size_t k = 0; k < runs[0].sets.size(); ++k)
-      if (override_path(runs[0].sets[k]) != "discretisation.dx")
-        sets += (sets.size() > 1 ? ", " : "") + sph::io::json_quote(runs[0].sets[k]);
-    j.set_raw("set", sets + "]");
-    sph::io::JsonObject ref;
-    ref.set("kind", c.reference_kind).set("description", c.reference);
-    if (c.reference_kind == "finest_run") ref.set("dp_m", finest.dp);
-    j.set_raw("reference", indent(ref.str()));
-    j.set("precision", kPrecision);
-    j.set("order_from", "the three finest levels; Celik et al. (2008) with Fs = 1.25");
-    std::vector<std::string> items;
-    for (const Run* r : lp) items.push_back(run_json(c, *r));
-    j.set_raw("levels", json_list(items));
-    items.clear();
-    for (const Study& s : st) items.push_back(study_json(s));
-    j.set_raw("convergence", json_list(items));
-    items.clear();
-    for (const Run* r : kp) items.push_back(run_json(c, *r));
-    j.set_raw("knobs", json_list(items));
-    items.clear();
+    Json j = {{"program", "convergence"},
+              {"version", sph::io::version()},
+              {"git_hash", sph::io::git_hash()},
+              {"command_line", opt.command_line},
+              {"case", c.name},
+              {"app", c.app},
+              {"scene", c.scene},
+              {"threads_per_run", threads}};
+    j["set"] = Json::array();
+    for (const std::string& set : runs[0].sets)
+      if (override_path(set) != "discretisation.dx") j["set"].push_back(set);
+    j["reference"] = {{"kind", c.reference_kind}, {"description", c.reference}};
+    if (c.reference_kind == "finest_run") j["reference"]["dp_m"] = finest.dp;
+    j["precision"] = kPrecision;
+    j["order_from"] = "the three finest levels; Celik et al. (2008) with Fs = 1.25";
+    for (const char* k : {"levels", "convergence", "knobs", "errors"}) j[k] = Json::array();
+    for (const Run* r : lp) j["levels"].push_back(run_json(c, *r));
+    for (const Study& s : st) j["convergence"].push_back(study_json(s));
+    for (const Run* r : kp) j["knobs"].push_back(run_json(c, *r));
     for (const Column& e : c.errors)
-      items.push_back(fmt::format("{{\"column\": {}, \"label\": {}}}", sph::io::json_quote(e.name),
-                                  sph::io::json_quote(e.label)));
-    j.set_raw("errors", json_list(items));
-    j.write((out / "summary.json").string());
+      j["errors"].push_back(Json{{"column", e.name}, {"label", e.label}});
+    sph::io::write_text_atomic((out / "summary.json").string(), j.dump(2) + "\n");
 
     int failed = 0;
     for (const Run& r : runs) failed += r.ok() ? 0 : 1;

@@ -25,16 +25,18 @@
 #include <sph/scene/config.hpp>
 #include <sph/scene/run.hpp>
 #include <sph/scene/run_folder.hpp>
-#include <sph/scene/sweep_config.hpp>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "common/bridge_template.hpp"
+#include "common/command_line.hpp"
+#include "common/json.hpp"
 #include "common/table.hpp"
 #include "sweep/app_helpers.hpp"
 #include "sweep/case_state.hpp"
-#include "sweep/json_reader.hpp"
 #include "sweep/subprocess.hpp"
+#include "sweep/sweep_config.hpp"
 
 #ifndef SPH_SOURCE_DIR
 #define SPH_SOURCE_DIR "."
@@ -87,7 +89,7 @@ std::string fnv1a(const std::string& s) {
 /// the sweep file's `set` entries, or a scene file that cannot be opened, names the sweep file.
 sph::SceneConfig load_base_scene(const Plan& plan, std::size_t n_file_sets) {
   try {
-    return sph::load_scene_config(plan.scene, plan.sets);
+    return sph::apps::load_app_scene(plan.scene, plan.sets);
   } catch (const sph::ConfigError& e) {
     if (e.file() != "--set") {
       if (e.line() == 0 && e.key().empty() && !fs::exists(plan.scene))
@@ -109,13 +111,13 @@ sph::SceneConfig load_base_scene(const Plan& plan, std::size_t n_file_sets) {
 /// names the sweep file's list that holds the culprit.
 sph::SceneConfig load_case_scene(const Plan& plan, const Case& k) {
   try {
-    return sph::load_scene_config(plan.scene, k.sets);
+    return sph::apps::load_app_scene(plan.scene, k.sets);
   } catch (const sph::ConfigError& e) {
     std::vector<std::string> hb_only = plan.sets;
     hb_only.push_back(k.sets[plan.sets.size()]);  // bridge.opening_height=HB
     bool hb_bad = false;
     try {
-      sph::load_scene_config(plan.scene, hb_only);
+      sph::apps::load_app_scene(plan.scene, hb_only);
     } catch (const sph::ConfigError&) {
       hb_bad = true;
     }
@@ -149,12 +151,12 @@ Plan make_plan(const Options& opt) {
   plan.sets = sets;
   const std::size_t n_file = plan.sweep.sets.size();
   const sph::SceneConfig base = load_base_scene(plan, n_file);
-  if (!base.bridge.enabled)
+  if (!sph::apps::bridge_config(base).enabled)
     throw sph::ConfigError(plan.sweep.source, "scene",
                            fmt::format("{} has no [bridge] table: scour_sweep runs bridge_scour, "
                                        "whose scenes do (see configs/bridge_scour.toml)",
                                        plan.scene));
-  plan.sediment_phase = base.bridge.sediment_phase;
+  plan.sediment_phase = sph::apps::bridge_config(base).sediment_phase;
   if (base.phase_index(plan.sediment_phase) < 0)
     throw sph::ConfigError(plan.scene, "bridge.sediment_phase",
                            "names phase \"" + plan.sediment_phase + "\", which is not in [phases]");
@@ -362,9 +364,9 @@ class Runner {
 std::vector<std::string> report_times(const std::vector<CaseState>& states) {
   std::vector<std::string> keys;
   for (const auto& s : states) {
-    const sweep::Json* at = s.summary ? s.summary->get("max_scour_depth_m_at_time_s") : nullptr;
-    if (!at) continue;
-    for (const auto& [t, v] : at->object)
+    const auto* at = sph::apps::member(s.summary.get(), "max_scour_depth_m_at_time_s");
+    if (!at || !at->is_object()) continue;
+    for (const auto& [t, v] : at->items())
       if (std::find(keys.begin(), keys.end(), t) == keys.end()) keys.push_back(t);
   }
   std::sort(keys.begin(), keys.end(), [](const std::string& a, const std::string& b) {
@@ -372,8 +374,6 @@ std::vector<std::string> report_times(const std::vector<CaseState>& states) {
   });
   return keys;
 }
-
-double number_or_nan(const sweep::Json* j) { return j && j->is_number() ? j->number : NAN; }
 
 std::string cell(double v) { return std::isfinite(v) ? fmt::format("{:.6g}", v) : ""; }
 
@@ -397,22 +397,23 @@ int merge(const Plan& plan, const Options& opt) {
     const Case& k = plan.cases[i];
     const CaseState& s = states[i];
     if (s.status != "ok") ++not_ok;
-    const sweep::Json* sum = s.status == "ok" ? s.summary.get() : nullptr;
-    const sweep::Json* at = sum ? sum->get("max_scour_depth_m_at_time_s") : nullptr;
+    using sph::apps::member, sph::apps::number_or_nan;
+    const sph::apps::Json* sum = s.status == "ok" ? s.summary.get() : nullptr;
+    const sph::apps::Json* at = member(sum, "max_scour_depth_m_at_time_s");
     csv += fmt::format("{},{},{}", k.c.index, k.c.opening_height, k.c.sediment_density);
     std::vector<std::string> row = {fmt::format("{}", k.c.index),
                                     fmt::format("{:.3g}", k.c.opening_height),
                                     fmt::format("{}", k.c.sediment_density)};
     for (const auto& t : times) {
-      const double v = number_or_nan(at ? at->get(t) : nullptr);
+      const double v = number_or_nan(member(at, t));
       csv += "," + cell(v);
       row.push_back(std::isfinite(v) ? fmt::format("{:.2f}", 100 * v) : "-");
     }
-    const double fin = number_or_nan(sum ? sum->get("max_scour_depth_final_m") : nullptr);
+    const double fin = number_or_nan(member(sum, "max_scour_depth_final_m"));
     csv += fmt::format(",{},{},{},{},{}", cell(fin), cell(s.runtime_s), s.status,
                        s.exit_code >= 0 ? fmt::format("{}", s.exit_code) : "", k.c.folder);
-    const sweep::Json* mean = sum ? sum->get("mean_scour_depth_m_before_time_s") : nullptr;
-    for (const auto& t : times) csv += "," + cell(number_or_nan(mean ? mean->get(t) : nullptr));
+    const sph::apps::Json* mean = member(sum, "mean_scour_depth_m_before_time_s");
+    for (const auto& t : times) csv += "," + cell(number_or_nan(member(mean, t)));
     csv += "\n";
     row.push_back(std::isfinite(fin) ? fmt::format("{:.2f}", 100 * fin) : "-");
     row.push_back(std::isfinite(s.runtime_s) ? sph::format_duration(s.runtime_s) : "-");

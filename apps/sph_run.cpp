@@ -7,6 +7,7 @@
 #include <fmt/core.h>
 
 #include <CLI/CLI.hpp>
+#include <chrono>
 #include <csignal>
 #include <cstdlib>
 #include <exception>
@@ -14,6 +15,10 @@
 #include <sph/io/text_output.hpp>
 #include <sph/scene/driver.hpp>
 #include <sph/scene/run.hpp>
+#include <thread>
+
+#include "common/bridge_template.hpp"
+#include "common/command_line.hpp"
 
 namespace {
 
@@ -25,6 +30,15 @@ extern "C" void request_stop(int) { stop_requested = 1; }
 /// after-step hook: SPH_TEST_INJECT=nan@STEP, speed@STEP or push_wall@STEP puts, after STEP, a NaN
 /// in the velocity of the first fluid particle, 1e8 m/s for it (the next dt collapses), or moves
 /// the first wall particle down by 3 dx.
+/// The kill test (tests/cli/test_kill.sh): SPH_TEST_CHECKPOINT_PAUSE_S=T makes the writer sleep
+/// T seconds half-way through each checkpoint, so that the test can kill it mid-write.
+std::function<void()> checkpoint_pause() {
+  const char* e = std::getenv("SPH_TEST_CHECKPOINT_PAUSE_S");
+  if (!e) return {};
+  const double seconds = std::atof(e);
+  return [seconds] { std::this_thread::sleep_for(std::chrono::duration<double>(seconds)); };
+}
+
 std::function<void(sph::Particles<2>&, long)> fault_injection(sph::Real dx) {
   const char* e = std::getenv("SPH_TEST_INJECT");
   if (!e) return {};
@@ -112,7 +126,7 @@ int main(int argc, char** argv) {
 
   sph::SceneConfig cfg;
   try {
-    cfg = sph::load_scene_config(scene, sets);
+    cfg = sph::apps::load_app_scene(scene, sets);
   } catch (const sph::ConfigError& e) {
     fmt::print(stderr, "sph_run: error: {}\n", e.what());
     return ec::scene;
@@ -129,6 +143,7 @@ int main(int argc, char** argv) {
   sph::DriveOptions opt;
   opt.program = "sph_run";
   opt.after_step = fault_injection(cfg.discretisation.dx);
+  opt.checkpoint_halfway = checkpoint_pause();
   opt.output_dir = resume.empty() ? output : resume;
   opt.overwrite = overwrite;
   opt.resume = !resume.empty();

@@ -10,6 +10,7 @@
 #include <exception>
 #include <sph/scene/run.hpp>
 
+#include "common/command_line.hpp"
 #include "convergence/dp_list.hpp"
 #include "validate/validate_case.hpp"
 

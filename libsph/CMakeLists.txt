@@ -4,10 +4,10 @@ add_library(sph SHARED
   src/scene/config.cpp
   src/scene/config_json.cpp
   src/scene/builder.cpp
+  src/scene/lattice.cpp
   src/scene/run.cpp
   src/scene/run_folder.cpp
   src/scene/step_checks.cpp
-  src/scene/sweep_config.cpp
   src/io/checkpoint.cpp
   src/io/hdf5_snapshot.cpp
   src/io/xdmf.cpp

@@ -3,7 +3,7 @@
 # a machine that has everything runs no apt-get at all.
 set -euo pipefail
 packages=(g++ cmake make git pkg-config libeigen3-dev libhdf5-dev libcli11-dev catch2 libfmt-dev
-          libtomlplusplus-dev clang-format python3 python3-numpy python3-matplotlib python3-h5py
+          libtomlplusplus-dev nlohmann-json3-dev clang-format python3 python3-numpy python3-matplotlib python3-h5py
           slurm-wlm munge)  # slurm-wlm, munge: the scour_sweep job-array test (a private cluster)
 missing=()
 for p in "${packages[@]}"; do

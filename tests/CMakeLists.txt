@@ -5,6 +5,10 @@ target_link_libraries(sph_catch_main PUBLIC Catch2::Catch2)
 # Unit tests: fast, one concept each. Validation tests: physics against analytic/experimental data.
 file(GLOB SPH_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 file(GLOB SPH_VALIDATION_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/validation/*.cpp)
+# The apps' shared parts (the [bridge] template, the sweep file) are tested with the apps only.
+if(NOT TARGET sph_apps)
+  list(FILTER SPH_UNIT_TESTS EXCLUDE REGEX "test_(bridge|sweep)_config\\.cpp$")
+endif()
 foreach(kind unit validation)
   if(kind STREQUAL unit)
     set(srcs ${SPH_UNIT_TESTS})
@@ -13,6 +17,9 @@ foreach(kind unit validation)
   endif()
   add_executable(${kind}_tests ${srcs} $<TARGET_OBJECTS:sph_catch_main>)
   target_link_libraries(${kind}_tests PRIVATE sph::sph Catch2::Catch2 fmt::fmt hdf5::hdf5)
+  if(TARGET sph_apps)
+    target_link_libraries(${kind}_tests PRIVATE sph_apps)
+  endif()
   target_compile_definitions(${kind}_tests PRIVATE
     SPH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     SPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "../sweep/json_reader.hpp"
+#include "../common/json.hpp"
 
 namespace convergence {
 
@@ -48,14 +48,14 @@ struct Cost {
 /// The cost from a JSON record with "particles", "steps", "end_time_s", "wall_time_s" and
 /// "completed" (run.json of sph_run, summary.json of bridge_scour). Throws if one is missing.
 inline Cost read_cost(const std::string& path) {
-  const auto j = sweep::read_json_file(path);
+  const auto j = sph::apps::read_json_file(path);
   if (!j) throw std::runtime_error(path + " is missing or not valid JSON");
-  const sweep::Json* done = j->get("completed");
-  if (!done || !done->is_true()) throw std::runtime_error(path + " does not say completed");
+  if (!sph::apps::is_true(sph::apps::member(j.get(), "completed")))
+    throw std::runtime_error(path + " does not say completed");
   const auto number = [&](const char* key) {
-    const sweep::Json* v = j->get(key);
+    const sph::apps::Json* v = sph::apps::member(j.get(), key);
     if (!v || !v->is_number()) throw std::runtime_error(fmt::format("{} has no '{}'", path, key));
-    return v->number;
+    return v->get<double>();
   };
   Cost c;
   c.particles = static_cast<long>(number("particles"));
@@ -65,40 +65,23 @@ inline Cost read_cost(const std::string& path) {
   return c;
 }
 
-/// Whether two JSON values are the same: types, numbers, strings and members in order.
-inline bool json_equal(const sweep::Json& a, const sweep::Json& b) {
-  if (a.type != b.type || a.boolean != b.boolean || a.number != b.number || a.string != b.string ||
-      a.array.size() != b.array.size() || a.object.size() != b.object.size())
-    return false;
-  for (std::size_t k = 0; k < a.array.size(); ++k)
-    if (!json_equal(a.array[k], b.array[k])) return false;
-  for (std::size_t k = 0; k < a.object.size(); ++k)
-    if (a.object[k].first != b.object[k].first ||
-        !json_equal(a.object[k].second, b.object[k].second))
-      return false;
-  return true;
-}
-
 /// Whether run folder `dir` holds a completed run (run.json) of the resolved scene `config_json`.
 inline bool completed_run_of(const std::string& dir, const std::string& config_json) {
-  const auto run = sweep::read_json_file(dir + "/run.json");
-  const sweep::Json* done = run ? run->get("completed") : nullptr;
-  const sweep::Json* cfg = run ? run->get("config") : nullptr;
-  if (!done || !done->is_true() || !cfg) return false;
-  try {
-    return json_equal(*cfg, sweep::JsonParser(config_json).parse());
-  } catch (const std::runtime_error&) {
-    return false;
-  }
+  const auto run = sph::apps::read_json_file(dir + "/run.json");
+  const sph::apps::Json* cfg = sph::apps::member(run.get(), "config");
+  if (!sph::apps::is_true(sph::apps::member(run.get(), "completed")) || !cfg) return false;
+  // The same values and members in the same order (ordered_json compares in order).
+  const auto want = sph::apps::Json::parse(config_json, nullptr, /*allow_exceptions=*/false);
+  return !want.is_discarded() && *cfg == want;
 }
 
 /// A number of a JSON file, NaN if it is null; throws if the file or key is missing.
 inline double read_json_number(const std::string& path, const char* key) {
-  const auto j = sweep::read_json_file(path);
+  const auto j = sph::apps::read_json_file(path);
   if (!j) throw std::runtime_error(path + " is missing or not valid JSON");
-  const sweep::Json* v = j->get(key);
+  const sph::apps::Json* v = sph::apps::member(j.get(), key);
   if (!v) throw std::runtime_error(fmt::format("{} has no '{}'", path, key));
-  return v->is_number() ? v->number : kNaN;
+  return sph::apps::number_or_nan(v);
 }
 
 /// The leading edge [m] of particles at `xs` advancing along +x from `start`: the particles are

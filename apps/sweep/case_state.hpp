@@ -10,11 +10,11 @@
 #include <cmath>
 #include <filesystem>
 #include <memory>
-#include <sph/scene/sweep_config.hpp>
 #include <string>
 #include <vector>
 
-#include "json_reader.hpp"
+#include "common/json.hpp"
+#include "sweep_config.hpp"
 
 namespace sweep {
 
@@ -42,7 +42,7 @@ struct CaseState {
   std::string status = "missing";
   int exit_code = -1;
   double runtime_s = NAN;
-  std::unique_ptr<sweep::Json> summary;
+  std::unique_ptr<sph::apps::Json> summary;
 };
 
 inline CaseState case_state(const Folders& f, const Case& k) {
@@ -53,29 +53,26 @@ inline CaseState case_state(const Folders& f, const Case& k) {
     if (fs::exists(f.partial_dir(k), ec)) s.status = "incomplete";
     return s;
   }
-  const auto st = sweep::read_json_file((dir / "status.json").string());
+  using sph::apps::member;
+  const auto st = sph::apps::read_json_file((dir / "status.json").string());
   if (!st) {
     s.status = "incomplete";
     return s;
   }
-  const sweep::Json* status = st->get("status");
-  const sweep::Json* code = st->get("exit_code");
-  const sweep::Json* rt = st->get("runtime_s");
-  const sweep::Json* hash = st->get("config_hash");
-  if (code && code->is_number()) s.exit_code = static_cast<int>(code->number);
-  if (rt && rt->is_number()) s.runtime_s = rt->number;
-  if (!status || status->string != "ok") {
+  const double code = sph::apps::number_or_nan(member(st.get(), "exit_code"));
+  if (std::isfinite(code)) s.exit_code = static_cast<int>(code);
+  s.runtime_s = sph::apps::number_or_nan(member(st.get(), "runtime_s"));
+  if (sph::apps::string_or_empty(member(st.get(), "status")) != "ok") {
     s.status = "failed";
     return s;
   }
-  if (!hash || hash->string != k.config_hash) {
+  if (sph::apps::string_or_empty(member(st.get(), "config_hash")) != k.config_hash) {
     s.status = "stale";
     return s;
   }
-  s.summary = sweep::read_json_file((dir / "summary.json").string());
-  const auto run = sweep::read_json_file((dir / "run.json").string());
-  const sweep::Json* completed = run ? run->get("completed") : nullptr;
-  s.status = s.summary && completed && completed->is_true() ? "ok" : "incomplete";
+  s.summary = sph::apps::read_json_file((dir / "summary.json").string());
+  const auto run = sph::apps::read_json_file((dir / "run.json").string());
+  s.status = s.summary && sph::apps::is_true(member(run.get(), "completed")) ? "ok" : "incomplete";
   return s;
 }
 

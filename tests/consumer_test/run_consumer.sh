@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
+# Installs libsph from BUILD into WORK/prefix, then configures and builds the CMake project
+# PROJECT against it and runs each EXECUTABLE it names (each must exit 0).
+# usage: run_consumer.sh BUILD PROJECT WORK EXECUTABLE...
 set -eu
-build=$1; project=$2; work=$3
+build=$1; project=$2; work=$3; shift 3
 rm -rf "$work"; mkdir -p "$work"
 cmake --install "$build" --prefix "$work/prefix" > "$work/install.log"
 cmake -S "$project" -B "$work/build" -DCMAKE_PREFIX_PATH="$work/prefix" -DCMAKE_BUILD_TYPE=Release > "$work/configure.log"
 cmake --build "$work/build" -j2 > "$work/build.log"
-"$work/build/consumer"
+for exe in "$@"; do "$work/build/$exe"; done

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The house's structure rules (docs/architecture.md, "The house"), checked on the sources:
 #  1. no header in libsph/include/sph/core/ includes another floor (core holds no physics);
-#  2. nothing in libsph/ includes anything from apps/;
+#  2. nothing in libsph/ includes anything from apps/, and the library reads no environment
+#     variable (test hooks are injected by the apps through the driver);
 #  3. no C++ source over 600 lines, except the files listed below, each held to its present length
 #     until it is split (the list only shrinks);
 #  4. the logic the apps share is written once: one step loop (the driver), one table printer,
@@ -18,10 +19,14 @@ bad=$(grep -n '#include <sph/' libsph/include/sph/core/*.hpp | grep -v '#include
 bad=$(grep -rn -E '#include +"[^"]*apps/|#include +"\.\./\.\./apps|#include <apps/' libsph)
 [ -z "$bad" ] || { echo "FAIL libsph includes apps/:"; echo "$bad"; fail=1; }
 
+# No test hooks or settings read from the environment in the library (apps inject them).
+bad=$(grep -rn 'getenv' libsph)
+[ -z "$bad" ] || { echo "FAIL libsph reads the environment:"; echo "$bad"; fail=1; }
+
 # Files over the limit, with the length they may not exceed.
 declare -A allowed=(
-  [libsph/src/scene/config.cpp]=1046
-  [apps/convergence.cpp]=831
+  [libsph/src/scene/config.cpp]=1018
+  [apps/convergence.cpp]=819
   [tests/unit/test_config.cpp]=711
 )
 while read -r n f; do
@@ -47,5 +52,5 @@ bad=$(grep -rln 'w\[c\] = std::max\|w\[k\] = std::max' apps | grep -v '^apps/com
 bad=$(grep -rln 'occupied\[' libsph apps | grep -v '^libsph/include/sph/diag/front.hpp$')
 [ -z "$bad" ] || { echo "FAIL a front detector outside sph/diag/front.hpp: $bad"; fail=1; }
 
-[ $fail -eq 0 ] && echo "ok structure: core free of physics, no apps/ in libsph, files within 600 lines (3 listed to split), one driver, one table printer, one front detector"
+[ $fail -eq 0 ] && echo "ok structure: core free of physics, no apps/ or getenv in libsph, files within 600 lines (3 listed to split), one driver, one table printer, one front detector"
 exit $fail

@@ -1,6 +1,7 @@
 // The [bridge] scene template (configs/bridge_scour.toml): the geometry it generates in the
 // paper's coordinates, and the errors that protect it.
 #include <catch2/catch.hpp>
+#include <common/bridge_template.hpp>
 #include <sph/scene/config.hpp>
 #include <string>
 
@@ -13,9 +14,9 @@ const std::string kBridge = std::string(SPH_SOURCE_DIR) + "/configs/bridge_scour
 std::string error_of(const std::vector<std::string>& set, const std::string& text = "") {
   try {
     if (text.empty())
-      load_scene_config(kBridge, set);
+      apps::load_app_scene(kBridge, set);
     else
-      parse_scene_config(text, "inline", set);
+      parse_scene_config(text, "inline", set, apps::app_templates());
   } catch (const ConfigError& e) {
     return e.what();
   }
@@ -28,8 +29,8 @@ Real area(const BlockConfig& b) { return (b.max - b.min).prod(); }
 
 TEST_CASE("bridge template: bed, reservoir, tailwater and deck in the paper's coordinates",
           "[config][bridge]") {
-  const auto cfg = load_scene_config(kBridge);
-  const BridgeConfig& b = cfg.bridge;
+  const auto cfg = apps::load_app_scene(kBridge);
+  const apps::BridgeConfig b = apps::bridge_config(cfg);
   REQUIRE(b.enabled);
   CHECK(b.opening_height == 0.5);
   CHECK(b.x_start() == -24.0);
@@ -47,7 +48,7 @@ TEST_CASE("bridge template: bed, reservoir, tailwater and deck in the paper's co
   Real total = 0;
   for (const auto& blk : cfg.blocks) total += area(blk);
   CHECK(total == Approx(30 + 31.5 * 0.52 + 2.875));
-  const auto fine = load_scene_config(kBridge, {"discretisation.dx=0.005"});
+  const auto fine = apps::load_app_scene(kBridge, {"discretisation.dx=0.005"});
   CHECK(fine.blocks[0].min[1] == Approx(-0.5).epsilon(1e-12));  // a whole number of layers
   REQUIRE(cfg.walls.size() == 2);
   CHECK(cfg.walls[1].shape == "rectangle");
@@ -58,7 +59,7 @@ TEST_CASE("bridge template: bed, reservoir, tailwater and deck in the paper's co
 TEST_CASE("bridge template: a deck dipping into the tailwater splits the water around it",
           "[config][bridge]") {
   const auto cfg =
-      load_scene_config(kBridge, {"bridge.opening_height=0.1", "bridge.deck_thickness=0.1"});
+      apps::load_app_scene(kBridge, {"bridge.opening_height=0.1", "bridge.deck_thickness=0.1"});
   // bed, reservoir, water under the deck, upstream and downstream of the deck, above the deck
   REQUIRE(cfg.blocks.size() == 6);
   Real water = 0;

@@ -1,9 +1,10 @@
 // The sweep file of scour_sweep (configs/scour_sweep.toml): the cases it defines and the errors
 // that protect it.
 #include <catch2/catch.hpp>
+#include <common/bridge_template.hpp>
 #include <sph/scene/config.hpp>
-#include <sph/scene/sweep_config.hpp>
 #include <string>
+#include <sweep/sweep_config.hpp>
 
 using namespace sph;
 
@@ -37,8 +38,8 @@ TEST_CASE("sweep file: the repository's sweep is the paper's 5 x 3 grid on the b
   // Each case's overrides read back exactly in the base scene.
   std::vector<std::string> set = cfg.sets;
   for (const auto& s : sweep_case_overrides(cases[7], "sand")) set.push_back(s);
-  const auto scene = load_scene_config(cfg.scene, set);
-  CHECK(scene.bridge.opening_height == 0.5);
+  const auto scene = apps::load_app_scene(cfg.scene, set);
+  CHECK(apps::bridge_config(scene).opening_height == 0.5);
   CHECK(scene.phases[scene.phase_index("sand")].rho0 == 2000);
   CHECK_FALSE(scene.output.snapshots);
 }

@@ -5,14 +5,12 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sph/io/checkpoint.hpp>
 #include <stdexcept>
-#include <thread>
 
 namespace sph::io {
 namespace {
@@ -84,7 +82,8 @@ void CheckpointData::check_size(const std::string& name, std::size_t got, std::s
                            std::to_string(got) + " bytes, expected " + std::to_string(want));
 }
 
-void write_checkpoint(const std::string& path, const CheckpointData& data) {
+void write_checkpoint(const std::string& path, const CheckpointData& data,
+                      const std::function<void()>& halfway) {
   std::string buf;
   buf.append(kMagic, sizeof kMagic);
   append(buf, checkpoint_format_version);
@@ -103,9 +102,9 @@ void write_checkpoint(const std::string& path, const CheckpointData& data) {
   if (fd < 0) fail_io(path, "cannot create '" + tmp + "'");
   const std::size_t half = buf.size() / 2;
   write_fd(fd, buf.data(), half, path);
-  if (const char* pause = std::getenv("SPH_TEST_CHECKPOINT_PAUSE_S")) {
-    ::fsync(fd);  // the half-written file is visible to the test that kills us now
-    std::this_thread::sleep_for(std::chrono::duration<double>(std::atof(pause)));
+  if (halfway) {
+    ::fsync(fd);  // the half-written file is on disk when the hook's test kills us
+    halfway();
   }
   write_fd(fd, buf.data() + half, buf.size() - half, path);
   if (::fsync(fd) != 0) {

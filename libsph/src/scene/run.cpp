@@ -80,12 +80,12 @@ io::CheckpointData newest_valid_checkpoint(const std::string& dir, const std::st
 }
 
 std::string write_run_checkpoint(const std::string& dir, long step, const io::CheckpointData& d,
-                                 int keep) {
+                                 int keep, const std::function<void()>& halfway) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw std::runtime_error("cannot create '" + dir + "': " + ec.message());
   const std::string path = (fs::path(dir) / io::checkpoint_name(step)).string();
-  io::write_checkpoint(path, d);
+  io::write_checkpoint(path, d, halfway);
   io::prune_checkpoints(dir, keep);
   return path;
 }

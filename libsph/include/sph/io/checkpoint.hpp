@@ -9,6 +9,7 @@
 ///   u64 FNV-1a hash of every byte before it | "SPHCKEND"
 #include <cstdint>
 #include <cstring>
+#include <functional>
 #include <map>
 #include <string>
 #include <type_traits>
@@ -68,10 +69,11 @@ class CheckpointData {
   std::map<std::string, std::vector<char>> records_;
 };
 
-/// Writes `data` to PATH atomically. Test hook: with SPH_TEST_CHECKPOINT_PAUSE_S=T in the
-/// environment the writer sleeps T seconds half-way through PATH.tmp (so a test can kill it).
-/// Throws std::runtime_error naming the file.
-void write_checkpoint(const std::string& path, const CheckpointData& data);
+/// Writes `data` to PATH atomically (PATH.tmp, fsync, rename). `halfway`, if set, is called
+/// with half of PATH.tmp written (a test kills the writer there). Throws std::runtime_error
+/// naming the file.
+void write_checkpoint(const std::string& path, const CheckpointData& data,
+                      const std::function<void()>& halfway = {});
 
 /// Reads and verifies PATH (magic, version, sizes, checksum); throws std::runtime_error naming
 /// the file and what is wrong.

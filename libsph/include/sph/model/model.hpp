@@ -65,6 +65,20 @@ struct Model {
   std::vector<Real> implicit_viscous;
   static constexpr Real h_ratio_max = 1.1;  ///< evolving h is clamped to [h / 1.1, 1.1 h]
 
+  /// Appends a phase, explicitly integrated, and returns its index: `mu` [Pa s] is the viscosity
+  /// the pair pass reads (a Newtonian phase's mu, an HBP phase's consistency K).
+  int add_phase(const Tait& e, Real mu_k, const Rheology& law) {
+    eos.push_back(e);
+    mu.push_back(mu_k);
+    PhaseRheology r;
+    r.law = law;
+    rheology.push_back(r);
+    implicit_viscous.push_back(0);
+    return static_cast<int>(eos.size()) - 1;
+  }
+  /// A Newtonian phase (water).
+  int add_phase(const Tait& e, const Newtonian& law) { return add_phase(e, law.mu, law); }
+
   /// True if phase k is a sediment (Drucker-Prager) phase.
   bool is_sediment(int k) const noexcept { return rheology[k].effective_pressure(); }
   /// True if a sediment phase sits in pore water (the effective pressure needs the pore model).

@@ -3,16 +3,21 @@
 #include <sph/model/model.hpp>
 #include <sph/particles/particles.hpp>
 #include <sph/scene/config.hpp>
+#include <sph/scene/lattice.hpp>
+#include <sph/scene/simulation_options.hpp>
 
 namespace sph {
 
 /// The Model a scene describes: per-phase Tait EOS and viscosity, gravity, h, options.
 Model<2> make_model(const SceneConfig& cfg);
 
-/// Fills blocks (fluid, on a dx lattice at min + (k + 1/2) dx, density hydrostatic below the
-/// block top if asked, mass rho dx^2), tank and rectangle walls and gates (walls, mass rho0 dx^2).
-/// Group ids: blocks 0..B-1, walls B..B+W-1, gates B+W.. .
+/// Fills blocks, tank and rectangle walls and gates through scene/lattice.hpp (particles at
+/// min + (k + 1/2) dx, mass rho dx^2). Group ids: blocks 0..B-1, walls B..B+W-1, gates B+W.. .
 void fill_particles(const SceneConfig& cfg, const Model<2>& model, Particles<2>& p);
+
+/// The options a validated scene describes (domain, [neighbors], [numerics] step and solve
+/// control, [[gates]], its physics_json as the checkpoint identity).
+SimulationOptions<2> simulation_options(const SceneConfig& cfg);
 
 /// Group id of gate k in a scene.
 inline std::int32_t gate_group(const SceneConfig& cfg, std::size_t k) {

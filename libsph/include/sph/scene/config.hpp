@@ -2,8 +2,13 @@
 /// The scene file as plain data: what a TOML scene says, validated, with every default filled in.
 /// Parsing (toml++) lives in src/scene/config.cpp; physics headers never see TOML.
 /// Every key, its unit, default and allowed range is documented in docs/config.md.
+#include <functional>
+#include <limits>
+#include <map>
+#include <optional>
 #include <sph/core/error.hpp>
 #include <sph/core/types.hpp>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -151,26 +156,49 @@ struct DiagnosticsConfig {
   Real front_bin = 2.0;  ///< [dx] bin width of the contiguous-run front detection, [1, 10]
 };
 
-/// [bridge]: the bridge-scour template (seed section 4). In the paper's coordinates: x = 0 at the
-/// deck's upstream edge, y = 0 at the initial bed surface. The template generates the domain, the
-/// blocks (bed, reservoir, tailwater) and the walls (a flume tank and the deck rectangle).
-struct BridgeConfig {
-  bool enabled = false;                 ///< the scene came from a [bridge] table
-  std::string water_phase = "water";    ///< phase of the reservoir and the tailwater
-  std::string sediment_phase = "sand";  ///< phase of the bed
-  Real reservoir_height = 1.5;          ///< [m] Hw: reservoir surface above the initial bed
-  Real reservoir_length = 20.0;         ///< [m] Bw
-  Real bed_thickness = 0.5;  ///< [m] sediment layer over the whole flume, rounded to whole layers
-  Real tailwater_depth = 0.25;   ///< [m] still water over the bed downstream of the gate
-  Real deck_length = 3.0;        ///< [m] L, along the flow
-  Real opening_height = 0.5;     ///< [m] hb: deck underside above the initial bed
-  Real deck_thickness = 0.3;     ///< [m]
-  Real gate_to_deck = 4.0;       ///< [m] from the reservoir's end to the deck
-  Real downstream_length = 4.5;  ///< [m] from the deck's downstream edge to the end wall
-  Real freeboard = 0.5;          ///< [m] tank wall height above the reservoir surface
-  Real x_gate() const noexcept { return -gate_to_deck; }
-  Real x_start() const noexcept { return x_gate() - reservoir_length; }
-  Real x_end() const noexcept { return deck_length + downstream_length; }
+/// A key of a scene template's table: a number in a range, or a string.
+struct TemplateKey {
+  std::string name;
+  bool is_string = false;
+  Real default_number = 0;     ///< numbers: the default
+  std::string default_string;  ///< strings: the default
+  /// Numbers: the allowed range lo..hi, each end open (excluded) or closed.
+  Real lo = -std::numeric_limits<Real>::infinity(), hi = std::numeric_limits<Real>::infinity();
+  bool lo_open = false, hi_open = false;
+  std::string unit;  ///< for messages, e.g. "m"
+};
+
+/// The validated keys of a template's table (defaults filled in), and the scene's
+/// discretisation.dx as given (unvalidated: absent, or any number) for templates that align
+/// their geometry to the lattice.
+struct TemplateValues {
+  std::map<std::string, Real, std::less<>> numbers;
+  std::map<std::string, std::string, std::less<>> strings;
+  std::optional<Real> dx;  ///< [m] discretisation.dx if it is a positive finite number
+  Real number(std::string_view key) const;  ///< throws std::out_of_range for an unknown key
+  const std::string& string(std::string_view key) const;
+};
+
+/// An error of a template's values that no single range can state (e.g. one key against
+/// another): the reader reports it at `key`'s node as a ConfigError.
+class TemplateError : public std::runtime_error {
+ public:
+  TemplateError(std::string key, const std::string& msg)
+      : std::runtime_error(msg), key(std::move(key)) {}
+  std::string key;
+};
+
+/// A scene template: a top-level table (e.g. the bridge-scour apps' [bridge]) whose keys
+/// generate other tables of the scene. The reader validates the template's keys, then parses
+/// what `expand` returns (TOML text of the generated tables, e.g. [domain] and [[blocks]]) into
+/// the scene as if the file had them, before reading the rest. Tables in `generates` are refused
+/// alongside the template. Templates live with the apps that define them (apps/common/).
+struct SceneTemplate {
+  std::string table;                   ///< the top-level key, e.g. "bridge"
+  std::vector<TemplateKey> keys;       ///< its keys
+  std::vector<std::string> generates;  ///< the tables it generates
+  std::string what;                    ///< for messages, e.g. "the bridge template"
+  std::function<std::string(const TemplateValues&)> expand;
 };
 
 /// A whole scene, validated. `resolved_json` is the full resolved config (defaults and
@@ -192,7 +220,8 @@ struct SceneConfig {
   ChecksConfig checks;
   DiagnosticsConfig diagnostics;
   NeighborsConfig neighbors;
-  BridgeConfig bridge;
+  /// The values of each template table the scene used, by table name (e.g. "bridge").
+  std::map<std::string, TemplateValues, std::less<>> templates;
   std::string resolved_json;
   /// resolved_json without the keys a resumed run may change (time.end, time.progress_interval,
   /// [checkpoint]): a checkpoint resumes only a scene with the same physics_json.
@@ -208,12 +237,15 @@ struct SceneConfig {
 
 /// Parses and validates a scene file; `overrides` are "dotted.key=value" strings (values in TOML
 /// syntax, e.g. `time.end=0.5`, `phases.water.c0=30`, `blocks[0].max=[1.0, 2.0]`) applied before
-/// validation. Throws ConfigError naming the file, line, key and allowed range on any problem.
+/// validation; `templates` are the scene templates the file may use. Throws ConfigError naming
+/// the file, line, key and allowed range on any problem.
 SceneConfig load_scene_config(const std::string& path,
-                              const std::vector<std::string>& overrides = {});
+                              const std::vector<std::string>& overrides = {},
+                              const std::vector<SceneTemplate>& templates = {});
 
 /// As load_scene_config, from text in memory; `source` names it in error messages.
 SceneConfig parse_scene_config(std::string_view text, const std::string& source,
-                               const std::vector<std::string>& overrides = {});
+                               const std::vector<std::string>& overrides = {},
+                               const std::vector<SceneTemplate>& templates = {});
 
 }  // namespace sph

@@ -59,6 +59,8 @@ struct DriveOptions : RunOptions {
   bool final_checkpoint = true;   ///< with checkpoints: one at time.end (a run to extend)
   /// After each step, before the checks (fault injection in the command-line tests).
   std::function<void(Particles<2>&, long step)> after_step;
+  /// Half-way through writing each checkpoint (the kill test of the command-line tests).
+  std::function<void()> checkpoint_halfway;
 };
 
 /// Runs `sim` (built from `cfg`, not yet stepped) to cfg.time.end, or to the first sample at
@@ -121,7 +123,8 @@ RunSummary drive(Sim& sim, const SceneConfig& cfg, const DriveOptions& opt,
     d.put("run.initial_fluid", fluid0);
     for (const auto& o : observers)
       if (o.save) o.save(d);
-    s.checkpoint = write_run_checkpoint(ck_dir, sim.steps(), d, cfg.checkpoint.keep);
+    s.checkpoint =
+        write_run_checkpoint(ck_dir, sim.steps(), d, cfg.checkpoint.keep, opt.checkpoint_halfway);
   };
   // Checkpoints by simulated time at the multiples of the interval, and by wall time.
   const Real every = opt.checkpoints ? cfg.checkpoint.interval : 0;

@@ -17,7 +17,7 @@ namespace sph {
 
 template <class Sim>
 void save_simulation(io::CheckpointData& d, const Sim& sim) {
-  d.put_string("scene.physics_json", sim.config().physics_json);
+  d.put_string("scene.physics_json", sim.options().identity);
   d.put("clock.time", sim.time());
   d.put("clock.dt", sim.last_dt());
   d.put("clock.steps", sim.steps());
@@ -39,7 +39,7 @@ void save_simulation(io::CheckpointData& d, const Sim& sim) {
 /// Throws std::runtime_error naming the checkpoint if it is of another scene or lacks a field.
 template <class Sim>
 void restore_simulation(const io::CheckpointData& d, Sim& sim) {
-  if (d.get_string("scene.physics_json") != sim.config().physics_json)
+  if (d.get_string("scene.physics_json") != sim.options().identity)
     throw std::runtime_error("checkpoint '" + d.source +
                              "' is of another scene: only time.end, time.progress_interval and "
                              "[checkpoint] may change on --resume");

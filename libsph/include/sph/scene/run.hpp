@@ -25,24 +25,6 @@ struct RunOptions {
   const volatile std::sig_atomic_t* stop = nullptr;
 };
 
-/// The command line as one string, arguments separated by spaces (run.json's `command_line`).
-inline std::string joined_command_line(int argc, const char* const* argv) {
-  std::string s;
-  for (int k = 0; k < argc; ++k) s += (k ? " " : "") + std::string(argv[k]);
-  return s;
-}
-
-/// The exit codes of sph_run (and the other apps where they apply); README "Running a scene".
-namespace exit_code {
-inline constexpr int done = 0;       ///< the run reached time.end
-inline constexpr int usage = 1;      ///< bad command line
-inline constexpr int scene = 2;      ///< scene-file error (nothing written)
-inline constexpr int output = 3;     ///< output-folder error (nothing written)
-inline constexpr int run = 4;        ///< run failure (I/O, bad checkpoint)
-inline constexpr int stopped = 5;    ///< stopped early (signal, --max-steps): checkpoint written
-inline constexpr int numerical = 6;  ///< numerical failure: failed_state.h5 written
-}  // namespace exit_code
-
 /// A numerical failure detected after a step (NaN/Inf, density out of band, dt below the floor, a
 /// wall particle off its path, particles outside the domain or too many removed). The message
 /// names the particle, its position and phase, the step, the time and the dt limit; the state
@@ -105,8 +87,9 @@ RunFolderState load_run_folder(const io::CheckpointData& d);
 /// as "PROGRAM: warning: skipping ..." and skipped. Throws std::runtime_error if there is none.
 io::CheckpointData newest_valid_checkpoint(const std::string& dir, const std::string& program);
 
-/// Writes `d` as DIR/checkpoint_STEP.bin (creating DIR), keeps the newest `keep`; returns the path.
+/// Writes `d` as DIR/checkpoint_STEP.bin (creating DIR), keeps the newest `keep`; returns the
+/// path. `halfway`: io::write_checkpoint's hook.
 std::string write_run_checkpoint(const std::string& dir, long step, const io::CheckpointData& d,
-                                 int keep);
+                                 int keep, const std::function<void()>& halfway = {});
 
 }  // namespace sph

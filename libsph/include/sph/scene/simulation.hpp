@@ -32,54 +32,49 @@ struct PassTimes {
 template <int D, class K>
 class Simulation {
  public:
-  Simulation(const SceneConfig& cfg, const K& kernel)
-      : cfg_(cfg),
-        model_(make_model(cfg)),
+  /// A scene in C++: `fill(particles, model)` appends the particles (scene/lattice.hpp helps) to
+  /// a store with the fields the model needs switched on.
+  template <class Fill>
+  Simulation(Model<D> model, const K& kernel, SimulationOptions<D> options, Fill&& fill)
+      : opt_(std::move(options)),
+        model_(std::move(model)),
         W_(kernel),
-        grid_(cfg.domain.min, cfg.domain.max,
-              kernel.support() * (cfg.discretisation.evolving_h ? Model<D>::h_ratio_max : 1),
-              cfg.domain.periodic_x, cfg.neighbors.cells_per_support),
-        t_(cfg.time.start) {
+        grid_(opt_.domain_min, opt_.domain_max,
+              kernel.support() * (model_.evolving_h ? Model<D>::h_ratio_max : 1), opt_.periodic_x,
+              opt_.cells_per_support),
+        t_(opt_.start_time) {
     static_assert(D == 2, "scenes are 2D");
-    if (cfg.discretisation.kernel != K::name || std::abs(kernel.h - cfg.h()) > 1e-12 * cfg.h())
-      throw std::invalid_argument(std::string("Simulation: kernel ") + K::name +
-                                  " with h = " + std::to_string(kernel.h) +
-                                  " m does not match the scene's " + cfg.discretisation.kernel +
-                                  " with h = " + std::to_string(cfg.h()) + " m");
-    if (model_.viscous() && model_.viscosity == ViscosityOperator::strain_rate) p_.enable_stress();
-    if (model_.non_newtonian()) p_.enable_apparent_viscosity();
-    for (std::size_t k = 0; k < model_.rheology.size(); ++k)
-      if (model_.is_sediment(static_cast<int>(k))) p_.enable_effective_pressure();
+    if (std::abs(kernel.h - model_.h) > 1e-12 * model_.h)
+      throw std::invalid_argument(
+          std::string("Simulation: kernel ") + K::name + " with h = " + std::to_string(kernel.h) +
+          " m does not match the model's h = " + std::to_string(model_.h) + " m");
+    enable_model_fields(model_, p_);
     if (model_.saturated_sediment())
-      pore_ = PorePressureColumns<D>(cfg.domain.min[0], cfg.domain.max[0], model_.dx, model_.h);
-    if (model_.boundary == BoundaryMethod::adami) p_.enable_wall_velocity();
-    if (model_.evolving_h) p_.enable_smoothing_length();
-    if (model_.implicit()) p_.enable_implicit_viscosity();
-    fill_particles(cfg, model_, p_);
-    control_.fixed = cfg.numerics.time_step == "fixed";
-    control_.dt_fixed = cfg.numerics.dt;
-    control_.cfl = cfg.numerics.cfl;
-    control_.force = cfg.numerics.force_factor;
-    control_.viscous = cfg.numerics.viscous_factor;
-    implicit_control_.tolerance = cfg.numerics.viscous_tolerance;
-    implicit_control_.max_iterations = cfg.numerics.viscous_max_iterations;
-    implicit_control_.picard_updates = cfg.numerics.viscous_picard_updates;
-    split_ = cfg.numerics.viscous_integration == "implicit_excess";
+      pore_ = PorePressureColumns<D>(opt_.domain_min[0], opt_.domain_max[0], model_.dx, model_.h);
+    fill(p_, static_cast<const Model<D>&>(model_));
+    control_ = opt_.step;
+    implicit_control_ = opt_.implicit;
+    split_ = opt_.implicit_excess;
     for (std::size_t k = 0; k < model_.eos.size(); ++k)
       if (model_.is_implicit(static_cast<int>(k)))
         rho_implicit_ = std::min(rho_implicit_, model_.eos[k].rho0);
-    gate_removed_.assign(cfg.gates.size(), false);
+    gate_removed_.assign(opt_.gates.size(), false);
     remove_due_gates();
     grid_.update(p_);
     update_pressure(p_, model_);
   }
+
+  /// A scene file's scene (its [discretisation] kernel and h must be `kernel`'s).
+  Simulation(const SceneConfig& cfg, const K& kernel)
+      : Simulation(make_model(cfg), kernel, simulation_options(checked_kernel(cfg, kernel)),
+                   [&cfg](Particles<D>& p, const Model<D>& m) { fill_particles(cfg, m, p); }) {}
 
   /// One symplectic step; dt from the rates at the start of the step, clipped to `t_max`.
   void step(Real t_max) {
     remove_due_gates();
     timed(times_.grid, [&] { grid_.bin(p_.x); });
     // Between re-sorts the grid reaches the particles through its index list ([neighbors]).
-    if (steps_ % cfg_.neighbors.sort_interval == 0) timed(times_.sort, [&] { grid_.reorder(p_); });
+    if (steps_ % opt_.sort_interval == 0) timed(times_.sort, [&] { grid_.reorder(p_); });
     const bool implicit = model_.implicit();
     if (implicit && split_) mu_carry_ = carried_viscosity();
     compute_rates();
@@ -153,7 +148,7 @@ class Simulation {
   const Particles<D>& particles() const noexcept { return p_; }
   const CellGrid<D>& grid() const noexcept { return grid_; }
   const Model<D>& model() const noexcept { return model_; }
-  const SceneConfig& config() const noexcept { return cfg_; }
+  const SimulationOptions<D>& options() const noexcept { return opt_; }
   const K& kernel() const noexcept { return W_; }
   /// The pore-pressure columns of the last evaluation (scenes with a saturated sediment bed).
   const PorePressureColumns<D>& pore_pressure() const noexcept { return pore_; }
@@ -187,13 +182,21 @@ class Simulation {
   }
 
  private:
+  static const SceneConfig& checked_kernel(const SceneConfig& cfg, const K& kernel) {
+    if (cfg.discretisation.kernel != K::name || std::abs(kernel.h - cfg.h()) > 1e-12 * cfg.h())
+      throw std::invalid_argument(std::string("Simulation: kernel ") + K::name +
+                                  " with h = " + std::to_string(kernel.h) +
+                                  " m does not match the scene's " + cfg.discretisation.kernel +
+                                  " with h = " + std::to_string(cfg.h()) + " m");
+    return cfg;
+  }
   void wrap() {
-    if (cfg_.domain.periodic_x) wrap_periodic_x(p_, cfg_.domain.min[0], grid_.period_x());
+    if (opt_.periodic_x) wrap_periodic_x(p_, opt_.domain_min[0], grid_.period_x());
   }
   void remove_due_gates() {
-    for (std::size_t k = 0; k < cfg_.gates.size(); ++k) {
-      if (gate_removed_[k] || t_ < cfg_.gates[k].remove_time) continue;
-      const std::int32_t g = gate_group(cfg_, k);
+    for (std::size_t k = 0; k < opt_.gates.size(); ++k) {
+      if (gate_removed_[k] || t_ < opt_.gates[k].remove_time) continue;
+      const std::int32_t g = opt_.gates[k].group;
       p_.erase_if([&](Index i) { return p_.group[i] == g; });
       gate_removed_[k] = true;
     }
@@ -237,7 +240,7 @@ class Simulation {
     acc += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
 
-  SceneConfig cfg_;
+  SimulationOptions<D> opt_;
   Model<D> model_;
   K W_;
   Particles<D> p_;

@@ -1,5 +1,7 @@
-// Sweep-file parser: TOML (toml++) -> validated SweepConfig (sph/scene/sweep_config.hpp).
+// Sweep-file parser: TOML (toml++) -> validated SweepConfig (apps/sweep/sweep_config.hpp).
 // The format is five top-level keys; docs/bridge.md ("Sweeps") documents them.
+#include "sweep_config.hpp"
+
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
@@ -7,7 +9,6 @@
 #include <cmath>
 #include <filesystem>
 #include <optional>
-#include <sph/scene/sweep_config.hpp>
 
 #include "config_text.hpp"
 

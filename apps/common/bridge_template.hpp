@@ -1,0 +1,44 @@
+#pragma once
+/// [bridge]: the bridge-scour scene of the seed's section 4 as a scene template (SceneTemplate),
+/// for bridge_scour, scour_sweep, convergence and sph_run. In the paper's coordinates: x = 0 at
+/// the deck's upstream edge, y = 0 at the initial bed surface. It generates [domain], [[blocks]]
+/// (bed, reservoir, tailwater) and [[walls]] (a flume tank and the deck); docs/config.md.
+#include <sph/scene/config.hpp>
+#include <string>
+#include <vector>
+
+namespace sph::apps {
+
+/// The [bridge] table's values, resolved.
+struct BridgeConfig {
+  bool enabled = false;                 ///< the scene came from a [bridge] table
+  std::string water_phase = "water";    ///< phase of the reservoir and the tailwater
+  std::string sediment_phase = "sand";  ///< phase of the bed
+  Real reservoir_height = 1.5;          ///< [m] Hw: reservoir surface above the initial bed
+  Real reservoir_length = 20.0;         ///< [m] Bw
+  Real bed_thickness = 0.5;  ///< [m] sediment layer over the whole flume, rounded to whole layers
+  Real tailwater_depth = 0.25;   ///< [m] still water over the bed downstream of the gate
+  Real deck_length = 3.0;        ///< [m] L, along the flow
+  Real opening_height = 0.5;     ///< [m] hb: deck underside above the initial bed
+  Real deck_thickness = 0.3;     ///< [m]
+  Real gate_to_deck = 4.0;       ///< [m] from the reservoir's end to the deck
+  Real downstream_length = 4.5;  ///< [m] from the deck's downstream edge to the end wall
+  Real freeboard = 0.5;          ///< [m] tank wall height above the reservoir surface
+  Real x_gate() const noexcept { return -gate_to_deck; }
+  Real x_start() const noexcept { return x_gate() - reservoir_length; }
+  Real x_end() const noexcept { return deck_length + downstream_length; }
+};
+
+/// The [bridge] template.
+const SceneTemplate& bridge_template();
+
+/// The scene templates of the apps ([bridge]): what every app passes to load_scene_config.
+const std::vector<SceneTemplate>& app_templates();
+
+/// The scene's [bridge] values (enabled = false if it has no [bridge] table).
+BridgeConfig bridge_config(const SceneConfig& cfg);
+
+/// load_scene_config with the apps' templates.
+SceneConfig load_app_scene(const std::string& path, const std::vector<std::string>& overrides = {});
+
+}  // namespace sph::apps

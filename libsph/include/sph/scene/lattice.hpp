@@ -1,0 +1,53 @@
+#pragma once
+/// Particles on a dx lattice, for codes that build a scene in C++: fluid blocks (hydrostatic if
+/// asked), tanks and solid wall rectangles. A scene file's [[blocks]], [[walls]] and [[gates]] are
+/// filled by exactly these (scene/builder.hpp), so both ways give the same particles.
+#include <cmath>
+#include <cstdint>
+#include <sph/model/model.hpp>
+#include <sph/particles/particles.hpp>
+#include <vector>
+
+namespace sph {
+
+/// A rectangle of fluid of one phase, particles at min + (k + 1/2) dx.
+struct FluidBlock {
+  int phase = 0;              ///< index into the model's phases
+  Vec2 min{0, 0}, max{0, 0};  ///< [m]
+  Vec2 velocity{0, 0};        ///< [m/s]
+  /// Density from the hydrostatic pressure below the block top, plus the weight of the blocks
+  /// of the same list stacked above it (water over a bed); rho from the phase's EOS.
+  bool hydrostatic = true;
+};
+
+/// A box of wall particles `layers` thick around the fluid-side extent min..max.
+struct TankWalls {
+  Vec2 min{0, 0}, max{0, 0};  ///< [m] inner (fluid-side) extent
+  int layers = 0;             ///< [-] thickness in particles; 0 = enough to cover the support 2h
+  bool open_top = true;       ///< no lid
+  Vec2 velocity{0, 0};        ///< [m/s] prescribed wall velocity
+};
+
+/// A Particles store with the fields `model` needs (stress, apparent viscosity, wall geometry,
+/// ...) switched on. Fill it before the Simulation takes it, or let the Simulation call a filler.
+void enable_model_fields(const Model<2>& model, Particles<2>& p);
+
+/// Appends the blocks in order; block k gets group first_group + k.
+void add_fluid_blocks(Particles<2>& p, const Model<2>& model, const std::vector<FluidBlock>& blocks,
+                      std::int32_t first_group = 0);
+
+/// Wall layers of a tank: `layers`, or the fewest of spacing dx that cover the support 2h [m].
+inline int tank_layers(Real h, Real dx, int layers) {
+  return layers > 0 ? layers : static_cast<int>(std::ceil(2 * h / dx - 1e-9));
+}
+
+/// Appends a tank's wall particles (no side walls if periodic_x) with group `group`. Walls take
+/// phase 0 as their reference (density, EOS inverse).
+void add_tank(Particles<2>& p, const Model<2>& model, const TankWalls& tank, bool periodic_x,
+              std::int32_t group);
+
+/// Appends a filled rectangle of wall particles (a deck, a gate) with group `group`.
+void add_wall_rectangle(Particles<2>& p, const Model<2>& model, const Vec2& min, const Vec2& max,
+                        const Vec2& velocity, std::int32_t group);
+
+}  // namespace sph
