@@ -3,6 +3,11 @@
 add_library(sph SHARED
   src/scene/config.cpp
   src/scene/config_json.cpp
+  src/scene/config_override.cpp
+  src/scene/schema.cpp
+  src/scene/schema_keys.cpp
+  src/scene/schema_phase_keys.cpp
+  src/scene/config_reference.cpp
   src/scene/builder.cpp
   src/scene/lattice.cpp
   src/scene/run.cpp

@@ -51,7 +51,7 @@ TEST_CASE("bridge template: bed, reservoir, tailwater and deck in the paper's co
   const auto fine = apps::load_app_scene(kBridge, {"discretisation.dx=0.005"});
   CHECK(fine.blocks[0].min[1] == Approx(-0.5).epsilon(1e-12));  // a whole number of layers
   REQUIRE(cfg.walls.size() == 2);
-  CHECK(cfg.walls[1].shape == "rectangle");
+  CHECK(to_string(cfg.walls[1].shape) == "rectangle");
   CHECK(cfg.walls[1].min == Vec2(0.0, 0.5));
   CHECK(cfg.walls[1].max == Vec2(3.0, 0.8));
 }

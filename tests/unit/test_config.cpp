@@ -149,17 +149,17 @@ front_bin = 3
   CHECK(c.discretisation.h_over_dx == 2.0);
   CHECK(c.discretisation.kernel == "cubic_spline");
   CHECK(c.h() == Approx(0.02));
-  CHECK(c.numerics.integrator == "symplectic");
-  CHECK(c.numerics.time_step == "fixed");
+  CHECK(to_string(c.numerics.integrator) == "symplectic");
+  CHECK(to_string(c.numerics.time_step) == "fixed");
   CHECK(c.numerics.dt == 2e-5);
   CHECK(c.numerics.cfl == 0.3);
   CHECK(c.numerics.force_factor == 0.5);
   CHECK(c.numerics.viscous_factor == 0.25);
-  CHECK(c.numerics.density_diffusion == "molteni_colagrossi");
+  CHECK(to_string(c.numerics.density_diffusion) == "molteni_colagrossi");
   CHECK(c.numerics.delta == 0.2);
   CHECK(c.numerics.artificial_viscosity == 0.01);
-  CHECK(c.numerics.viscosity_operator == "morris");
-  CHECK(c.numerics.boundary == "dynamic");
+  CHECK(to_string(c.numerics.viscosity_operator) == "morris");
+  CHECK(to_string(c.numerics.boundary) == "dynamic");
 
   // File order, not toml++'s alphabetical order: water is phase 0.
   REQUIRE(c.phases.size() == 2);
@@ -181,10 +181,10 @@ front_bin = 3
   CHECK(c.blocks[1].velocity == sph::Vec2(0, 0));
 
   REQUIRE(c.walls.size() == 2);
-  CHECK(c.walls[0].shape == "tank");
+  CHECK(to_string(c.walls[0].shape) == "tank");
   CHECK(c.walls[0].layers == 4);
   CHECK_FALSE(c.walls[0].open_top);
-  CHECK(c.walls[1].shape == "rectangle");
+  CHECK(to_string(c.walls[1].shape) == "rectangle");
   CHECK(c.walls[1].velocity == sph::Vec2(1.0, 0.0));
   CHECK(c.walls[1].layers == 0);
   CHECK(c.walls[1].open_top);
@@ -215,17 +215,17 @@ TEST_CASE("a minimal scene gets every default", "[config]") {
   CHECK(c.gravity == sph::Vec2(0.0, -9.81));
   CHECK(c.discretisation.h_over_dx == 1.3);
   CHECK(c.discretisation.kernel == "cubic_spline");
-  CHECK(c.numerics.integrator == "symplectic");
-  CHECK(c.numerics.time_step == "adaptive");
+  CHECK(to_string(c.numerics.integrator) == "symplectic");
+  CHECK(to_string(c.numerics.time_step) == "adaptive");
   CHECK(c.numerics.dt == 1e-5);
   CHECK(c.numerics.cfl == 0.2);
   CHECK(c.numerics.force_factor == 0.25);
   CHECK(c.numerics.viscous_factor == 0.125);
-  CHECK(c.numerics.density_diffusion == "fourtakas");
+  CHECK(to_string(c.numerics.density_diffusion) == "fourtakas");
   CHECK(c.numerics.delta == 0.1);
   CHECK(c.numerics.artificial_viscosity == 0.0);
-  CHECK(c.numerics.viscosity_operator == "morris");
-  CHECK(c.numerics.boundary == "adami");
+  CHECK(to_string(c.numerics.viscosity_operator) == "morris");
+  CHECK(to_string(c.numerics.boundary) == "adami");
   REQUIRE(c.phases.size() == 1);
   CHECK(c.phases[0].rho0 == 1000.0);
   CHECK(c.phases[0].dynamic_viscosity == 1e-3);
@@ -651,7 +651,7 @@ TEST_CASE("walls: tank geometry and overlap with blocks", "[config]") {
   SECTION("a block inside a tank is fine") {
     const SceneConfig c = parse(scene + "[[walls]]\nmin = [0.1, 0.1]\nmax = [1.9, 0.95]\n");
     REQUIRE(c.walls.size() == 1);
-    CHECK(c.walls[0].shape == "tank");
+    CHECK(to_string(c.walls[0].shape) == "tank");
     CHECK(c.walls[0].layers == 0);
   }
   SECTION("a block overlapping the tank's wall band") {

@@ -97,8 +97,8 @@ TankResult settle_tank(const SceneConfig& cfg, const K& W) {
       "hydrostatic ({}, {}) at t = {} s: worst layer error {:.4f}, particle errors rms {:.4f} "
       "worst {:.4f}, "
       "rms speed {:.2e} m/s, {} particles crossed a wall\n",
-      cfg.numerics.boundary, W.name, sim.time(), r.worst_layer, r.rms_particle, r.worst_particle,
-      r.rms_speed, r.crossed);
+      to_string(cfg.numerics.boundary), W.name, sim.time(), r.worst_layer, r.rms_particle,
+      r.worst_particle, r.rms_speed, r.crossed);
   return r;
 }
 

@@ -7,16 +7,6 @@
 
 namespace sph {
 
-namespace {
-
-DensityDiffusion diffusion_of(const std::string& s) {
-  if (s == "fourtakas") return DensityDiffusion::fourtakas;
-  if (s == "molteni_colagrossi") return DensityDiffusion::molteni_colagrossi;
-  return DensityDiffusion::none;
-}
-
-}  // namespace
-
 int tank_layers(const SceneConfig& cfg, const WallConfig& w) {
   return tank_layers(cfg.h(), cfg.discretisation.dx, w.layers);
 }
@@ -71,12 +61,11 @@ Model<2> make_model(const SceneConfig& cfg) {
     r.suspension_fraction = ph.suspension_fraction;
     if (m.pore_phase >= 0) r.vand.mu_fluid = cfg.phases[m.pore_phase].dynamic_viscosity;
   }
-  m.diffusion = diffusion_of(cfg.numerics.density_diffusion);
+  m.diffusion = cfg.numerics.density_diffusion;
   m.delta = cfg.numerics.delta;
   m.alpha_av = cfg.numerics.artificial_viscosity;
-  m.viscosity = cfg.numerics.viscosity_operator == "morris" ? ViscosityOperator::morris
-                                                            : ViscosityOperator::strain_rate;
-  m.boundary = cfg.numerics.boundary == "dynamic" ? BoundaryMethod::dynamic : BoundaryMethod::adami;
+  m.viscosity = cfg.numerics.viscosity_operator;
+  m.boundary = cfg.numerics.boundary;
   m.implicit_viscous = implicit_phases(cfg, m);
   return m;
 }
@@ -89,7 +78,7 @@ SimulationOptions<2> simulation_options(const SceneConfig& cfg) {
   o.cells_per_support = cfg.neighbors.cells_per_support;
   o.sort_interval = cfg.neighbors.sort_interval;
   o.start_time = cfg.time.start;
-  o.step.fixed = cfg.numerics.time_step == "fixed";
+  o.step.fixed = cfg.numerics.time_step == TimeStepMode::fixed;
   o.step.dt_fixed = cfg.numerics.dt;
   o.step.cfl = cfg.numerics.cfl;
   o.step.force = cfg.numerics.force_factor;
@@ -97,7 +86,7 @@ SimulationOptions<2> simulation_options(const SceneConfig& cfg) {
   o.implicit.tolerance = cfg.numerics.viscous_tolerance;
   o.implicit.max_iterations = cfg.numerics.viscous_max_iterations;
   o.implicit.picard_updates = cfg.numerics.viscous_picard_updates;
-  o.implicit_excess = cfg.numerics.viscous_integration == "implicit_excess";
+  o.implicit_excess = cfg.numerics.viscous_integration == ViscousIntegration::implicit_excess;
   for (std::size_t k = 0; k < cfg.gates.size(); ++k)
     o.gates.push_back({gate_group(cfg, k), cfg.gates[k].remove_time});
   o.identity = cfg.physics_json;
@@ -114,7 +103,7 @@ void fill_particles(const SceneConfig& cfg, const Model<2>& model, Particles<2>&
   add_fluid_blocks(p, model, blocks, 0);
   for (std::size_t k = 0; k < cfg.walls.size(); ++k) {
     const WallConfig& w = cfg.walls[k];
-    if (w.shape == "rectangle")
+    if (w.shape == WallShape::rectangle)
       add_wall_rectangle(p, model, w.min, w.max, w.velocity, wall_group(cfg, k));
     else
       add_tank(p, model, {w.min, w.max, w.layers, w.open_top, w.velocity}, cfg.domain.periodic_x,

@@ -112,7 +112,7 @@ SceneEstimate estimate_with(const SceneConfig& cfg, const K& kernel) {
   e.h = cfg.h();
   for (const auto& ph : cfg.phases) e.c0_max = std::max<double>(e.c0_max, ph.c0);
   const auto& n = cfg.numerics;
-  if (n.time_step == "fixed") {
+  if (n.time_step == TimeStepMode::fixed) {
     e.dt = n.dt;
     e.dt_limit = "fixed";
   } else {

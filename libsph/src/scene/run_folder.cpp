@@ -44,7 +44,7 @@ RunFolder::RunFolder(const SceneConfig& cfg, const std::string& dir,
   if (cfg.numerics.implicit_viscosity())
     for (const char* c : {"viscous_iterations", "viscous_residual", "viscous_unknowns"})
       cols.push_back(c);
-  if (cfg.checks.outside == "remove") {
+  if (cfg.checks.outside == OutsideAction::remove) {
     for (const char* side : {"x_min", "x_max", "y_min", "y_max"})
       cols.push_back(std::string("removed_through_") + side);
     for (const auto& ph : cfg.phases) cols.push_back("removed_mass_" + ph.name + "_kg_per_m");
@@ -115,7 +115,7 @@ void RunFolder::row(const StepState& s, const Particles<2>& p) {
     cells.push_back(fmt::format("{:.3e}", s.viscous.residual));
     cells.push_back(fmt::format("{}", s.viscous.unknowns));
   }
-  if (cfg_.checks.outside == "remove") {
+  if (cfg_.checks.outside == OutsideAction::remove) {
     for (long c : removals_.by_side) cells.push_back(fmt::format("{}", c));
     for (Real m : removals_.mass) cells.push_back(fmt::format("{:.17g}", m));
   }

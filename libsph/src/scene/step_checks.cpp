@@ -89,7 +89,7 @@ void StepChecks::after_step(Particles<2>& p, const Model<2>& model, const StepSt
                      s.viscous.residual, s.viscous.iterations, cfg_.numerics.viscous_tolerance,
                      cfg_.numerics.viscous_max_iterations, s.viscous.unknowns,
                      s.viscous.worst >= 0 ? describe(p, s.viscous.worst) : std::string("?")));
-  const bool remove = c.outside == "remove";
+  const bool remove = c.outside == OutsideAction::remove;
   if (h.outside >= 0 && !remove)
     fail(p, s, folder,
          fmt::format("{} fluid particle(s) left the domain [{}, {}] x [{}, {}] m, the first {} "

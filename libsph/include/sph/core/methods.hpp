@@ -2,11 +2,70 @@
 /// The numerical methods a scene chooses, as enums (converted once from the scene's method names),
 /// and what limited a time step. No physics here: the model that uses them is sph/model/model.hpp.
 
+#include <array>
+#include <string_view>
+#include <utility>
+
 namespace sph {
 
+enum class Integrator { symplectic };
+enum class TimeStepMode { adaptive, fixed };
 enum class DensityDiffusion { none, molteni_colagrossi, fourtakas };
 enum class ViscosityOperator { strain_rate, morris };
 enum class BoundaryMethod { adami, dynamic };
+/// The viscous term of the stiff phases: explicit, backward Euler, or explicit up to what the
+/// step carries and backward Euler for the excess (docs/theory.md section 13).
+enum class ViscousIntegration { explicit_, implicit, implicit_excess };
+enum class WallShape { tank, rectangle };
+/// A fluid particle outside the domain: a numerical failure, or removed and counted.
+enum class OutsideAction { stop, remove };
+
+/// The scene-file name of each method, the default first: the one table both ways (the reader's
+/// allowed values, to_string, the docs).
+constexpr auto method_names(Integrator) {
+  return std::array{std::pair{std::string_view("symplectic"), Integrator::symplectic}};
+}
+constexpr auto method_names(TimeStepMode) {
+  return std::array{std::pair{std::string_view("adaptive"), TimeStepMode::adaptive},
+                    std::pair{std::string_view("fixed"), TimeStepMode::fixed}};
+}
+constexpr auto method_names(DensityDiffusion) {
+  return std::array{
+      std::pair{std::string_view("fourtakas"), DensityDiffusion::fourtakas},
+      std::pair{std::string_view("molteni_colagrossi"), DensityDiffusion::molteni_colagrossi},
+      std::pair{std::string_view("none"), DensityDiffusion::none}};
+}
+constexpr auto method_names(ViscosityOperator) {
+  return std::array{std::pair{std::string_view("morris"), ViscosityOperator::morris},
+                    std::pair{std::string_view("strain_rate"), ViscosityOperator::strain_rate}};
+}
+constexpr auto method_names(BoundaryMethod) {
+  return std::array{std::pair{std::string_view("adami"), BoundaryMethod::adami},
+                    std::pair{std::string_view("dynamic"), BoundaryMethod::dynamic}};
+}
+constexpr auto method_names(ViscousIntegration) {
+  return std::array{
+      std::pair{std::string_view("explicit"), ViscousIntegration::explicit_},
+      std::pair{std::string_view("implicit"), ViscousIntegration::implicit},
+      std::pair{std::string_view("implicit_excess"), ViscousIntegration::implicit_excess}};
+}
+constexpr auto method_names(WallShape) {
+  return std::array{std::pair{std::string_view("tank"), WallShape::tank},
+                    std::pair{std::string_view("rectangle"), WallShape::rectangle}};
+}
+constexpr auto method_names(OutsideAction) {
+  return std::array{std::pair{std::string_view("stop"), OutsideAction::stop},
+                    std::pair{std::string_view("remove"), OutsideAction::remove}};
+}
+
+/// A method's scene-file name ("?" for a value without one).
+template <class E>
+requires requires(E e) { method_names(e); }
+constexpr std::string_view to_string(E e) {
+  for (const auto& [name, value] : method_names(e))
+    if (value == e) return name;
+  return "?";
+}
 
 /// What limited the last time step.
 enum class DtLimit { fixed, cfl, force, viscous };

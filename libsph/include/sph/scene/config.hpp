@@ -7,6 +7,7 @@
 #include <map>
 #include <optional>
 #include <sph/core/error.hpp>
+#include <sph/core/methods.hpp>
 #include <sph/core/types.hpp>
 #include <stdexcept>
 #include <string>
@@ -42,27 +43,30 @@ struct DiscretisationConfig {
 
 /// [numerics]: integrator, time-step control and stabilisation terms.
 struct NumericsConfig {
-  std::string integrator = "symplectic";        ///< "symplectic"
-  std::string time_step = "adaptive";           ///< "adaptive" | "fixed"
-  Real dt = 1e-5;                               ///< [s] the step when time_step = "fixed", > 0
-  Real cfl = 0.2;                               ///< [-] acoustic CFL number, (0, 1]
-  Real force_factor = 0.25;                     ///< [-] dt <= f sqrt(h / |a|max), (0, 1]
-  Real viscous_factor = 0.125;                  ///< [-] dt <= f h^2 / nu_max, (0, 0.5]
-  std::string density_diffusion = "fourtakas";  ///< "fourtakas" | "molteni_colagrossi" | "none"
-  Real delta = 0.1;                             ///< [-] density-diffusion coefficient, [0, 1]
-  Real artificial_viscosity = 0.0;              ///< [-] Monaghan alpha, [0, 10]; 0 = off
-  std::string viscosity_operator =
-      "morris";                    ///< "morris" (Laplacian of eq. 9) | "strain_rate" (eqs 9-11)
-  std::string boundary = "adami";  ///< "adami" (dummy particles) | "dynamic" (DBC)
+  Integrator integrator = Integrator::symplectic;   ///< "symplectic"
+  TimeStepMode time_step = TimeStepMode::adaptive;  ///< "adaptive" | "fixed"
+  Real dt = 1e-5;                                   ///< [s] the step when time_step = "fixed", > 0
+  Real cfl = 0.2;                                   ///< [-] acoustic CFL number, (0, 1]
+  Real force_factor = 0.25;                         ///< [-] dt <= f sqrt(h / |a|max), (0, 1]
+  Real viscous_factor = 0.125;                      ///< [-] dt <= f h^2 / nu_max, (0, 0.5]
+  /// "fourtakas" | "molteni_colagrossi" | "none"
+  DensityDiffusion density_diffusion = DensityDiffusion::fourtakas;
+  Real delta = 0.1;                 ///< [-] density-diffusion coefficient, [0, 1]
+  Real artificial_viscosity = 0.0;  ///< [-] Monaghan alpha, [0, 10]; 0 = off
+  /// "morris" (Laplacian of eq. 9) | "strain_rate" (eqs 9-11)
+  ViscosityOperator viscosity_operator = ViscosityOperator::morris;
+  BoundaryMethod boundary = BoundaryMethod::adami;  ///< "adami" (dummy particles) | "dynamic" (DBC)
   /// "explicit" | "implicit" | "implicit_excess": the viscous term of the hbp phases (and of
   /// Newtonian phases whose explicit viscous step is below the acoustic one) by backward Euler
   /// (theory.md 13)
-  std::string viscous_integration = "explicit";
+  ViscousIntegration viscous_integration = ViscousIntegration::explicit_;
   Real viscous_tolerance = 1e-6;     ///< [-] relative residual of the implicit solve, (0, 0.1]
   int viscous_max_iterations = 500;  ///< BiCGStab iterations per solve, [1, 100000]
   int viscous_picard_updates = 0;    ///< apparent-viscosity updates per step, [0, 5]
   /// True if the stiff phases' viscous term may be integrated implicitly (any non-explicit choice).
-  bool implicit_viscosity() const noexcept { return viscous_integration != "explicit"; }
+  bool implicit_viscosity() const noexcept {
+    return viscous_integration != ViscousIntegration::explicit_;
+  }
 };
 
 /// [phases.NAME]: a fluid phase with its own equation of state and rheology.
@@ -107,11 +111,11 @@ struct BlockConfig {
 /// [[walls]]: boundary particles. A "tank" is a box of `layers` particle layers around the inner
 /// extent min..max (floor and side walls, lid unless open_top); a "rectangle" is a filled region.
 struct WallConfig {
-  std::string shape = "tank";  ///< "tank" | "rectangle"
-  Vec2 min{0, 0}, max{0, 0};   ///< [m] tank: inner (fluid-side) extent; rectangle: filled region
-  int layers = 0;              ///< [-] tank wall thickness in particles, [0, 20]; 0 = cover 2h
-  bool open_top = true;        ///< tank without a lid
-  Vec2 velocity{0, 0};         ///< [m/s] prescribed wall velocity (moving lid, Couette)
+  WallShape shape = WallShape::tank;  ///< "tank" | "rectangle"
+  Vec2 min{0, 0}, max{0, 0};  ///< [m] tank: inner (fluid-side) extent; rectangle: filled region
+  int layers = 0;             ///< [-] tank wall thickness in particles, [0, 20]; 0 = cover 2h
+  bool open_top = true;       ///< tank without a lid
+  Vec2 velocity{0, 0};        ///< [m/s] prescribed wall velocity (moving lid, Couette)
 };
 
 /// [[gates]]: a filled rectangle of wall particles removed when t >= remove_time.
@@ -135,12 +139,12 @@ struct CheckpointConfig {
 /// [checks]: numerical-failure detection after every step and the handling of fluid particles
 /// that leave the domain (docs/config.md, "Checks").
 struct ChecksConfig {
-  Real density_min = 0.5;            ///< [rho0] lowest fluid density, (0, 1]
-  Real density_max = 2.0;            ///< [rho0] highest fluid density, [1, 100]
-  Real dt_min = 1e-9;                ///< [s] smallest time step, >= 0
-  Real wall_tolerance = 0.01;        ///< [dx] wall particle off its prescribed path, (0, 100]
-  std::string outside = "stop";      ///< fluid particle outside the domain: "stop" | "remove"
-  Real max_removed_fraction = 0.01;  ///< [-] of the initial fluid particles, [0, 1]
+  Real density_min = 0.5;      ///< [rho0] lowest fluid density, (0, 1]
+  Real density_max = 2.0;      ///< [rho0] highest fluid density, [1, 100]
+  Real dt_min = 1e-9;          ///< [s] smallest time step, >= 0
+  Real wall_tolerance = 0.01;  ///< [dx] wall particle off its prescribed path, (0, 100]
+  OutsideAction outside = OutsideAction::stop;  ///< fluid particle outside: "stop" | "remove"
+  Real max_removed_fraction = 0.01;             ///< [-] of the initial fluid particles, [0, 1]
 };
 
 /// [neighbors]: how the cell grid finds neighbours. Speed only: the neighbour set is exact either
@@ -247,5 +251,14 @@ SceneConfig load_scene_config(const std::string& path,
 SceneConfig parse_scene_config(std::string_view text, const std::string& source,
                                const std::vector<std::string>& overrides = {},
                                const std::vector<SceneTemplate>& templates = {});
+
+/// The reference table of scene keys of `table` ("top" for the top level, "numerics", "phases",
+/// "phases.hbp", "phases.carreau", "blocks", ...) as Markdown, generated from the schema's key
+/// table: key, type, unit, default, allowed values, meaning. Throws std::invalid_argument.
+std::string config_reference_table(std::string_view table);
+
+/// `markdown` (docs/config.md) with the table after each line `<!-- schema: TABLE -->` up to the
+/// next `<!-- /schema -->` regenerated by config_reference_table; the rest is kept.
+std::string refresh_config_reference(std::string_view markdown);
 
 }  // namespace sph

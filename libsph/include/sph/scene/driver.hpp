@@ -193,7 +193,7 @@ RunSummary drive(Sim& sim, const SceneConfig& cfg, const DriveOptions& opt,
     run.set("end_time_s", s.end_time).set("snapshots", s.snapshots);
     run.set("particle_steps_per_second", s.particle_steps_per_second);
     run.set("checks_wall_time_s", checks.wall_time());
-    if (cfg.checks.outside == "remove") run.set("removed_particles", s.removed);
+    if (cfg.checks.outside == OutsideAction::remove) run.set("removed_particles", s.removed);
   });
   if (folder->snapshots() > before)  // the final state
     for (const auto& o : observers)
