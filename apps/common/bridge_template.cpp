@@ -10,9 +10,12 @@ namespace sph::apps {
 
 namespace {
 
-TemplateKey length(const char* name, Real def, Real hi, bool zero_allowed = false) {
+TemplateKey length(const char* name, Real def, Real hi, const char* meaning,
+                   bool zero_allowed = false, const char* doc_allowed = "") {
   TemplateKey k;
   k.name = name;
+  k.meaning = meaning;
+  k.doc_allowed = doc_allowed;
   k.default_number = def;
   k.lo = 0;
   k.lo_open = !zero_allowed;
@@ -21,9 +24,11 @@ TemplateKey length(const char* name, Real def, Real hi, bool zero_allowed = fals
   return k;
 }
 
-TemplateKey phase(const char* name, const char* def) {
+TemplateKey phase(const char* name, const char* def, const char* meaning) {
   TemplateKey k;
   k.name = name;
+  k.meaning = meaning;
+  k.doc_allowed = "a phase";
   k.is_string = true;
   k.default_string = def;
   return k;
@@ -113,12 +118,24 @@ std::string expand(const TemplateValues& v) {
 const SceneTemplate& bridge_template() {
   static const SceneTemplate t{
       "bridge",
-      {phase("water_phase", "water"), phase("sediment_phase", "sand"),
-       length("reservoir_height", 1.5, 100), length("reservoir_length", 20.0, 1000),
-       length("bed_thickness", 0.5, 100), length("tailwater_depth", 0.25, 100, true),
-       length("deck_length", 3.0, 1000), length("opening_height", 0.5, 100),
-       length("deck_thickness", 0.3, 100), length("gate_to_deck", 4.0, 1000),
-       length("downstream_length", 4.5, 1000), length("freeboard", 0.5, 100)},
+      {phase("water_phase", "water", "reservoir and tailwater"),
+       phase("sediment_phase", "sand", "the bed"),
+       length("reservoir_height", 1.5, 100, "Hw: reservoir surface above the initial bed"),
+       length("reservoir_length", 20.0, 1000, "Bw"),
+       length("bed_thickness", 0.5, 100,
+              "sediment layer thickness, rounded to whole layers of dx (0.52 m at dx = 4 cm) so "
+              "that the bed top is exactly y = 0"),
+       length("tailwater_depth", 0.25, 100, "still water over the bed downstream of the reservoir",
+              true, "[0, reservoir_height)"),
+       length("deck_length", 3.0, 1000, "L, along the flow"),
+       length("opening_height", 0.5, 100, "hb: deck underside above the initial bed"),
+       length("deck_thickness", 0.3, 100, "not given by the paper", false,
+              "(0, 100], deck top below the tank top"),
+       length("gate_to_deck", 4.0, 1000,
+              "reservoir end to the deck's upstream edge; not given by the paper"),
+       length("downstream_length", 4.5, 1000,
+              "deck's downstream edge to the end wall; not given by the paper"),
+       length("freeboard", 0.5, 100, "tank walls above the reservoir surface")},
       {"domain", "blocks", "walls", "gates"},
       "the bridge template",
       expand};

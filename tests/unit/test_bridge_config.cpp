@@ -2,7 +2,9 @@
 // paper's coordinates, and the errors that protect it.
 #include <catch2/catch.hpp>
 #include <common/bridge_template.hpp>
+#include <fstream>
 #include <sph/scene/config.hpp>
+#include <sstream>
 #include <string>
 
 using namespace sph;
@@ -106,4 +108,16 @@ viscosity_cap = 10.0
 )");
     CHECK(e.find("[domain] cannot be given together with [bridge]") != std::string::npos);
   }
+}
+
+TEST_CASE("bridge template: docs/config.md's [bridge] table is the template's", "[config][docs]") {
+  std::ifstream in(std::string(SPH_SOURCE_DIR) + "/docs/config.md");
+  std::ostringstream text;
+  text << in.rdbuf();
+  const std::string doc = text.str();
+  REQUIRE(doc.find("<!-- schema: bridge -->") != std::string::npos);
+  CHECK(refresh_config_reference(doc, apps::app_templates()) == doc);
+  CHECK(template_reference_table(apps::bridge_template())
+            .find("| `opening_height` | float | m | `0.5` | (0, 100] | hb: deck underside") !=
+        std::string::npos);
 }

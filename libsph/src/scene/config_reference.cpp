@@ -88,6 +88,34 @@ std::string allowed_of(const KeySpec& k) {
   }
 }
 
+constexpr std::string_view kHead =
+    "| Key | Type | Unit | Default | Allowed | Meaning |\n|---|---|---|---|---|---|\n";
+
+std::string row(const KeySpec& k) {
+  const std::string_view unit = !k.doc_unit.empty() ? k.doc_unit : k.unit == "-" ? "" : k.unit;
+  std::string out = "| `" + std::string(k.name) + "` |";
+  for (const std::string& cell :
+       {type_of(k), std::string(unit), default_of(k), allowed_of(k), std::string(k.meaning)})
+    out += cell.empty() ? " |" : " " + cell + " |";
+  return out + "\n";
+}
+
+/// A template key as a key of the schema, for its row.
+KeySpec spec_of(const TemplateKey& t) {
+  KeySpec k{.table = "", .name = t.name};
+  k.type = t.is_string ? KeyType::string : KeyType::real;
+  k.unit = t.unit;
+  if (t.is_string)
+    k.def = t.default_string;
+  else
+    k.def = t.default_number;
+  if (std::isfinite(t.lo)) k.range.lo = config_detail::Bound{t.lo, !t.lo_open, {}};
+  if (std::isfinite(t.hi)) k.range.hi = config_detail::Bound{t.hi, !t.hi_open, {}};
+  k.meaning = t.meaning;
+  k.doc_allowed = t.doc_allowed;
+  return k;
+}
+
 }  // namespace
 
 std::string config_reference_table(std::string_view id) {
@@ -95,19 +123,12 @@ std::string config_reference_table(std::string_view id) {
   const auto dot = id.find('.');
   const std::string_view table = id.substr(0, dot);
   const std::string_view rheology = dot == std::string_view::npos ? "" : id.substr(dot + 1);
-  std::string out =
-      "| Key | Type | Unit | Default | Allowed | Meaning |\n|---|---|---|---|---|---|\n";
+  std::string out(kHead);
   bool any = false;
   for (const KeySpec& k : config_detail::keys()) {
     if (k.table != table || k.rheology != rheology) continue;
     any = true;
-    const std::string_view unit = !k.doc_unit.empty() ? k.doc_unit : k.unit == "-" ? "" : k.unit;
-    const std::string allowed = allowed_of(k);
-    out += "| `" + std::string(k.name) + "` |";
-    for (const std::string& cell :
-         {type_of(k), std::string(unit), default_of(k), allowed, std::string(k.meaning)})
-      out += cell.empty() ? " |" : " " + cell + " |";
-    out += "\n";
+    out += row(k);
   }
   if (!any)
     throw std::invalid_argument("config_reference_table: no schema table '" + std::string(id) +
@@ -115,7 +136,14 @@ std::string config_reference_table(std::string_view id) {
   return out;
 }
 
-std::string refresh_config_reference(std::string_view markdown) {
+std::string template_reference_table(const SceneTemplate& t) {
+  std::string out(kHead);
+  for (const TemplateKey& k : t.keys) out += row(spec_of(k));
+  return out;
+}
+
+std::string refresh_config_reference(std::string_view markdown,
+                                     const std::vector<SceneTemplate>& templates) {
   constexpr std::string_view open = "<!-- schema: ", close = "<!-- /schema -->";
   std::string out;
   std::size_t pos = 0;
@@ -131,7 +159,20 @@ std::string refresh_config_reference(std::string_view markdown) {
                                   std::to_string(a));
     const std::string id(markdown.substr(a + open.size(), name_end - a - open.size()));
     out.append(markdown.substr(pos, line_end + 1 - pos));
-    out += config_reference_table(id);
+    const SceneTemplate* tmpl = nullptr;
+    for (const SceneTemplate& t : templates)
+      if (t.table == id) tmpl = &t;
+    bool known = tmpl != nullptr;
+    for (const KeySpec& k : config_detail::keys())
+      known |= (k.rheology.empty() ? std::string(k.table)
+                                   : std::string(k.table) + "." + std::string(k.rheology)) ==
+               (id == "top" ? "" : id);
+    if (tmpl)
+      out += template_reference_table(*tmpl);
+    else if (known)
+      out += config_reference_table(id);
+    else  // another reader's table (a template not given): left as it is
+      out.append(markdown.substr(line_end + 1, b - line_end - 1));
     pos = b;
   }
   out.append(markdown.substr(pos));
