@@ -491,9 +491,6 @@ std::string describe(const Study& st) {
   return text;
 }
 
-/// A number for JSON: null where it is not finite (JSON has no NaN or infinity).
-Json num(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
-
 Json study_json(const Study& st) {
   Json j = {{"quantity", st.quantity.name}, {"label", st.quantity.label}, {"unit", "m"}};
   j["available"] = st.available;
@@ -503,26 +500,26 @@ Json study_json(const Study& st) {
   }
   const sph::ConvergenceStudy& s = st.s;
   j["dp_m"] = {st.h[0], st.h[1], st.h[2]};
-  j["values_m"] = {num(st.f[0]), num(st.f[1]), num(st.f[2])};
+  j["values_m"] = {st.f[0], st.f[1], st.f[2]};
   j["kind"] = sph::to_string(s.kind);
   j["explanation"] = sph::explain(s.kind);
-  j["refinement_ratio_21"] = num(s.r21);
-  j["refinement_ratio_32"] = num(s.r32);
-  j["difference_ratio_R"] = num(s.R);
+  j["refinement_ratio_21"] = s.r21;
+  j["refinement_ratio_32"] = s.r32;
+  j["difference_ratio_R"] = s.R;
   j["constant_ratio"] = std::abs(s.r21 - s.r32) < 1e-9 * s.r21;
   if (s.kind == sph::ConvergenceKind::monotone)
-    j["observed_order"] = num(s.p);
+    j["observed_order"] = s.p;
   else
     j["observed_order"] = "not defined (" + std::string(sph::to_string(s.kind)) + ")";
   j["celik_iterations"] = s.iterations;
   j["order_by_bisection"] = s.bisection;
-  j["richardson_extrapolation_m"] = num(s.f_ext);
-  j["approximate_relative_error_21"] = num(s.e_a21);
-  j["extrapolated_relative_error_21"] = num(s.e_ext21);
+  j["richardson_extrapolation_m"] = s.f_ext;
+  j["approximate_relative_error_21"] = s.e_a21;
+  j["extrapolated_relative_error_21"] = s.e_ext21;
   j["gci_fine_safety_factor"] = 1.25;
-  j["gci_fine_relative"] = num(s.gci_fine);
-  j["gci_fine_m"] = num(s.gci_fine_abs);
-  j["half_range_m"] = num(s.half_range);
+  j["gci_fine_relative"] = s.gci_fine;
+  j["gci_fine_m"] = s.gci_fine_abs;
+  j["half_range_m"] = s.half_range;
   return j;
 }
 
@@ -538,13 +535,13 @@ Json run_json(const CaseDef& c, const Run& r) {
   if (!r.reason.empty()) j["reason"] = r.reason;
   j["particles"] = r.cost.particles;
   j["steps"] = r.cost.steps;
-  j["end_time_s"] = num(r.cost.end_time);
-  j["wall_time_s"] = num(r.cost.wall_time);
-  j["particle_steps_per_s"] = num(r.cost.particle_steps_per_second());
+  j["end_time_s"] = r.cost.end_time;
+  j["wall_time_s"] = r.cost.wall_time;
+  j["particle_steps_per_s"] = r.cost.particle_steps_per_second();
   for (std::size_t k = 0; k < c.quantities.size(); ++k)
-    j[c.quantities[k].name] = num(k < r.q.size() ? r.q[k] : kNaN);
+    j[c.quantities[k].name] = k < r.q.size() ? r.q[k] : kNaN;
   for (std::size_t k = 0; k < c.errors.size(); ++k)
-    j[c.errors[k].name] = num(k < r.err.size() ? r.err[k] : kNaN);
+    j[c.errors[k].name] = k < r.err.size() ? r.err[k] : kNaN;
   return j;
 }
 

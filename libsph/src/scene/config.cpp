@@ -280,16 +280,7 @@ void expand_template(const Context& ctx, toml::table& root, SceneConfig& cfg,
   for (const TemplateKey& k : tmpl.keys) keys.keys.push_back(k.name);
   Table t(ctx, sub_table(ctx, root, "", tmpl.table), tmpl.table, label, keys);
   TemplateValues& v = cfg.templates[tmpl.table];
-  for (const TemplateKey& k : tmpl.keys) {
-    if (k.is_string) {
-      v.strings[k.name] = t.string(k.name, k.default_string);
-      continue;
-    }
-    Range r;
-    if (std::isfinite(k.lo)) r.lo = Bound{k.lo, !k.lo_open, {}};
-    if (std::isfinite(k.hi)) r.hi = Bound{k.hi, !k.hi_open, {}};
-    v.numbers[k.name] = t.real(k.name, k.default_number, r, k.unit);
-  }
+  for (const TemplateKey& k : tmpl.keys) read_key(t, spec_of(k), &v, cfg);
   if (const toml::node* n = root.at_path("discretisation.dx").node()) {
     const std::optional<double> dx = n->value<double>();
     if (dx && *dx > 0 && std::isfinite(*dx)) v.dx = *dx;

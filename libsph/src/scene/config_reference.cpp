@@ -100,45 +100,32 @@ std::string row(const KeySpec& k) {
   return out + "\n";
 }
 
-/// A template key as a key of the schema, for its row.
-KeySpec spec_of(const TemplateKey& t) {
-  KeySpec k{.table = "", .name = t.name};
-  k.type = t.is_string ? KeyType::string : KeyType::real;
-  k.unit = t.unit;
-  if (t.is_string)
-    k.def = t.default_string;
-  else
-    k.def = t.default_number;
-  if (std::isfinite(t.lo)) k.range.lo = config_detail::Bound{t.lo, !t.lo_open, {}};
-  if (std::isfinite(t.hi)) k.range.hi = config_detail::Bound{t.hi, !t.hi_open, {}};
-  k.meaning = t.meaning;
-  k.doc_allowed = t.doc_allowed;
-  return k;
+/// The rows of the doc table `id` ("top", "numerics", "phases.hbp", ...), "" if the schema has
+/// no such table.
+std::string schema_rows(std::string_view id) {
+  if (id == "top") id = "";
+  const auto dot = id.find('.');
+  const std::string_view table = id.substr(0, dot);
+  const std::string_view rheology = dot == std::string_view::npos ? "" : id.substr(dot + 1);
+  std::string rows;
+  for (const KeySpec& k : config_detail::keys())
+    if (k.table == table && k.rheology == rheology) rows += row(k);
+  return rows;
 }
 
 }  // namespace
 
 std::string config_reference_table(std::string_view id) {
-  if (id == "top") id = "";
-  const auto dot = id.find('.');
-  const std::string_view table = id.substr(0, dot);
-  const std::string_view rheology = dot == std::string_view::npos ? "" : id.substr(dot + 1);
-  std::string out(kHead);
-  bool any = false;
-  for (const KeySpec& k : config_detail::keys()) {
-    if (k.table != table || k.rheology != rheology) continue;
-    any = true;
-    out += row(k);
-  }
-  if (!any)
+  const std::string rows = schema_rows(id);
+  if (rows.empty())
     throw std::invalid_argument("config_reference_table: no schema table '" + std::string(id) +
                                 "'");
-  return out;
+  return std::string(kHead) + rows;
 }
 
 std::string template_reference_table(const SceneTemplate& t) {
   std::string out(kHead);
-  for (const TemplateKey& k : t.keys) out += row(spec_of(k));
+  for (const TemplateKey& k : t.keys) out += row(config_detail::spec_of(k));
   return out;
 }
 
@@ -162,15 +149,11 @@ std::string refresh_config_reference(std::string_view markdown,
     const SceneTemplate* tmpl = nullptr;
     for (const SceneTemplate& t : templates)
       if (t.table == id) tmpl = &t;
-    bool known = tmpl != nullptr;
-    for (const KeySpec& k : config_detail::keys())
-      known |= (k.rheology.empty() ? std::string(k.table)
-                                   : std::string(k.table) + "." + std::string(k.rheology)) ==
-               (id == "top" ? "" : id);
+    const std::string rows = schema_rows(id);
     if (tmpl)
       out += template_reference_table(*tmpl);
-    else if (known)
-      out += config_reference_table(id);
+    else if (!rows.empty())
+      out += std::string(kHead) + rows;
     else  // another reader's table (a template not given): left as it is
       out.append(markdown.substr(line_end + 1, b - line_end - 1));
     pos = b;

@@ -58,42 +58,67 @@ const SchemaTable& schema_table(std::string_view id) {
   throw std::logic_error("libsph: no schema table '" + std::string(id) + "'");
 }
 
+void read_key(Table& t, const KeySpec& k, void* section, const SceneConfig& cfg) {
+  KeyValue v;
+  switch (k.type) {
+    case K::real: {
+      std::optional<Real> def;
+      if (k.def) def = std::get<Real>(*k.def);
+      v = t.real(k.name, def, k.range_of ? k.range_of(cfg, section) : k.range, k.unit);
+      break;
+    }
+    case K::integer:
+      v = t.integer(k.name, std::get<int>(*k.def), k.lo, k.hi, k.note);
+      break;
+    case K::boolean:
+      v = t.boolean(k.name, std::get<bool>(*k.def));
+      break;
+    case K::string: {
+      std::optional<std::string> def;
+      if (k.def) def = std::get<std::string>(*k.def);
+      v = t.string(k.name, def);
+      break;
+    }
+    case K::choice:
+      v = t.choice(k.name, k.choices);
+      break;
+    case K::vec2: {
+      std::optional<Vec2> def;
+      if (k.def) def = std::get<Vec2>(*k.def);
+      v = t.vec2(k.name, def, k.unit);
+      break;
+    }
+  }
+  k.store(section, v);
+}
+
 void read_keys(Table& t, std::string_view table, void* section, const SceneConfig& cfg,
                std::string_view rheology) {
-  for (const KeySpec& k : keys()) {
-    if (k.table != table || k.rheology != rheology) continue;
-    KeyValue v;
-    switch (k.type) {
-      case K::real: {
-        std::optional<Real> def;
-        if (k.def) def = std::get<Real>(*k.def);
-        v = t.real(k.name, def, k.range_of ? k.range_of(cfg, section) : k.range, k.unit);
-        break;
-      }
-      case K::integer:
-        v = t.integer(k.name, std::get<int>(*k.def), k.lo, k.hi, k.note);
-        break;
-      case K::boolean:
-        v = t.boolean(k.name, std::get<bool>(*k.def));
-        break;
-      case K::string: {
-        std::optional<std::string> def;
-        if (k.def) def = std::get<std::string>(*k.def);
-        v = t.string(k.name, def);
-        break;
-      }
-      case K::choice:
-        v = t.choice(k.name, k.choices);
-        break;
-      case K::vec2: {
-        std::optional<Vec2> def;
-        if (k.def) def = std::get<Vec2>(*k.def);
-        v = t.vec2(k.name, def, k.unit);
-        break;
-      }
-    }
-    k.store(section, v);
-  }
+  for (const KeySpec& k : keys())
+    if (k.table == table && k.rheology == rheology) read_key(t, k, section, cfg);
+}
+
+KeySpec spec_of(const TemplateKey& t) {
+  KeySpec k{.table = "", .name = t.name};
+  k.type = t.is_string ? K::string : K::real;
+  k.unit = t.unit;
+  if (t.is_string)
+    k.def = t.default_string;
+  else
+    k.def = t.default_number;
+  if (std::isfinite(t.lo)) k.range.lo = Bound{t.lo, !t.lo_open, {}};
+  if (std::isfinite(t.hi)) k.range.hi = Bound{t.hi, !t.hi_open, {}};
+  k.meaning = t.meaning;
+  k.doc_allowed = t.doc_allowed;
+  // Into the TemplateValues the reader keeps for the template.
+  k.store = [name = t.name](void* s, const KeyValue& v) {
+    auto& values = *static_cast<TemplateValues*>(s);
+    if (const auto* text = std::get_if<std::string>(&v))
+      values.strings[name] = *text;
+    else
+      values.numbers[name] = std::get<Real>(v);
+  };
+  return k;
 }
 
 }  // namespace sph::config_detail

@@ -77,4 +77,11 @@ std::function<void(void*, const KeyValue&)> to(T S::*m) {
 void read_keys(Table& t, std::string_view table, void* section, const SceneConfig& cfg,
                std::string_view rheology = {});
 
+/// Reads one key (read_keys does it for every key of a table).
+void read_key(Table& t, const KeySpec& k, void* section, const SceneConfig& cfg);
+
+/// A scene template's key as a key of the schema: read by read_key into a TemplateValues, and
+/// written as a row of the doc.
+KeySpec spec_of(const TemplateKey& t);
+
 }  // namespace sph::config_detail

@@ -182,12 +182,11 @@ class Simulation {
   }
 
  private:
-  static const SceneConfig& checked_kernel(const SceneConfig& cfg, const K& kernel) {
-    if (cfg.discretisation.kernel != K::name || std::abs(kernel.h - cfg.h()) > 1e-12 * cfg.h())
+  /// The scene's kernel must be K (its h is checked against the model's by the constructor).
+  static const SceneConfig& checked_kernel(const SceneConfig& cfg, const K&) {
+    if (cfg.discretisation.kernel != K::name)
       throw std::invalid_argument(std::string("Simulation: kernel ") + K::name +
-                                  " with h = " + std::to_string(kernel.h) +
-                                  " m does not match the scene's " + cfg.discretisation.kernel +
-                                  " with h = " + std::to_string(cfg.h()) + " m");
+                                  " does not match the scene's " + cfg.discretisation.kernel);
     return cfg;
   }
   void wrap() {
