@@ -18,11 +18,11 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(tomlplusplus REQUIRED)
 find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)  # run.json and the apps' JSON files
 
 add_subdirectory(libsph)
 if(SPH_BUILD_APPS)
   find_package(CLI11 REQUIRED)
-  find_package(nlohmann_json 3 REQUIRED)
   add_subdirectory(apps)
   add_subdirectory(benchmarks)
 endif()

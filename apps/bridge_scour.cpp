@@ -35,6 +35,7 @@
 
 #include "common/bridge_template.hpp"
 #include "common/command_line.hpp"
+#include "common/json.hpp"
 
 #ifndef SPH_SOURCE_DIR
 #define SPH_SOURCE_DIR "."
@@ -347,15 +348,13 @@ int run(const sph::SceneConfig& cfg, const Options& opt, const K& kernel) {
       .set("deck_drag_peak_time_s", t_drag)
       .set("deck_lift_max_N_per_m", lift_max)
       .set("deck_lift_min_N_per_m", lift_min);
-  std::string reports = "{";
+  // Keyed by the report time as written in the paper ("1.8", "5"); NaN is written as null.
+  sph::apps::Json reports = sph::apps::Json::object();
   for (std::size_t r = 0; r < paper_reports && report[r] == kReportTimes[r]; ++r) {
     const Sample* s = at(report[r]);
-    reports += fmt::format(
-        "{}\"{}\": {}", r ? ", " : "", report[r],
-        s && std::isfinite(s->max_scour) ? fmt::format("{}", s->max_scour) : std::string("null"));
+    reports[fmt::format("{}", report[r])] = s ? s->max_scour : Real(NAN);
   }
-  reports += "}";
-  j.set_raw("max_scour_depth_m_at_time_s", reports);
+  sph::apps::set_json(j, "max_scour_depth_m_at_time_s", reports);
   // The mean of the sampled maximum over [t - kMeanWindow, t] (or from t = 0, if shorter).
   const auto mean_before = [&](Real t) {
     Real sum = 0;
@@ -367,15 +366,11 @@ int run(const sph::SceneConfig& cfg, const Options& opt, const K& kernel) {
       }
     return n > 0 ? sum / n : Real(NAN);
   };
-  std::string means = "{";
-  for (std::size_t r = 0; r < paper_reports && report[r] == kReportTimes[r]; ++r) {
-    const Real m = mean_before(report[r]);
-    means += fmt::format("{}\"{}\": {}", r ? ", " : "", report[r],
-                         std::isfinite(m) ? fmt::format("{}", m) : std::string("null"));
-  }
-  means += "}";
+  sph::apps::Json means = sph::apps::Json::object();
+  for (std::size_t r = 0; r < paper_reports && report[r] == kReportTimes[r]; ++r)
+    means[fmt::format("{}", report[r])] = mean_before(report[r]);
   j.set("mean_scour_window_s", kMeanWindow);
-  j.set_raw("mean_scour_depth_m_before_time_s", means);
+  sph::apps::set_json(j, "mean_scour_depth_m_before_time_s", means);
   const Sample& last = history.back();
   j.set("max_scour_depth_final_m", last.max_scour).set("x_max_scour_final_m", last.x_max_scour);
   j.set("mean_scour_depth_final_m", mean_before(last.t));
@@ -432,7 +427,7 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 1;
+    return sph::parse_failure(app, e, "bridge_scour");
   }
   opt.command_line = sph::joined_command_line(argc, argv);
   if (opt.end_time >= 0) opt.sets.push_back(fmt::format("time.end={:.17g}", opt.end_time));

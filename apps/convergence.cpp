@@ -15,6 +15,7 @@
 // Exit codes: 0 done, 1 usage error (a bad --dp list), 2 scene- or reference-file error (nothing
 // written), 3 output-folder error, 4 a run failed (the others still run and are reported).
 #include <fmt/core.h>
+#include <omp.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -53,7 +54,6 @@ namespace fs = std::filesystem;
 using convergence::kNaN;
 using sph::apps::Json;
 using clock_type = std::chrono::steady_clock;
-using sweep::env_int;
 using sweep::hms;
 using sweep::message_of;
 using sweep::override_path;
@@ -615,8 +615,9 @@ int main(int argc, char** argv) {
   cli.add_option("case", opt.case_name, "dam_break or bridge_scour")
       ->required()
       ->check(CLI::IsMember({"dam_break", "bridge_scour"}));
-  cli.add_option("--dp", opt.dp_list,
-                 "particle spacings [m], comma-separated, at least 3, e.g. 0.04,0.02,0.01")
+  std::vector<double> dps;
+  convergence::add_dp_option(
+      cli, dps, "particle spacings [m], comma-separated, at least 3, e.g. 0.04,0.02,0.01")
       ->required();
   cli.add_option("--output,-o", opt.output,
                  "output folder (default out/convergence_CASE): one sub-folder per run");
@@ -645,22 +646,22 @@ int main(int argc, char** argv) {
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return cli.exit(e) == 0 ? 0 : ec::usage;
+    return sph::parse_failure(cli, e, "convergence");
   }
   opt.command_line = sph::joined_command_line(argc, argv);
   if (opt.knob_dp > 0) opt.knobs = true;
   if (opt.output.empty()) opt.output = "out/convergence_" + opt.case_name;
 
-  std::vector<double> dps;
   try {
-    dps = convergence::parse_dp_list(opt.dp_list);
+    convergence::check_ladder(dps);
   } catch (const std::invalid_argument& e) {
     fmt::print(stderr,
-               "convergence: error: --dp '{}': {}; give spacings in m, comma-separated, e.g. "
+               "convergence: error: --dp: {}; give spacings in m, comma-separated, e.g. "
                "--dp 0.04,0.02,0.01\n",
-               opt.dp_list, e.what());
+               e.what());
     return ec::usage;
   }
+  for (std::size_t k = 0; k < dps.size(); ++k) opt.dp_list += (k ? "," : "") + shortest(dps[k]);
   for (const std::string& s : opt.sets) {
     const std::string key = override_path(s);
     if (s.find('=') == std::string::npos || key.empty()) {
@@ -703,8 +704,7 @@ int main(int argc, char** argv) {
     return ec::output;
   }
   int threads = opt.threads;
-  if (threads <= 0) threads = env_int("OMP_NUM_THREADS");
-  if (threads <= 0) threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  if (threads <= 0) threads = omp_get_max_threads();  // OMP_NUM_THREADS, else all cores
 
   try {
     Runner runner(c, opt, app, threads);

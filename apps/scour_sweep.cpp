@@ -9,6 +9,7 @@
 // 3 output-folder error, 4 a case failed or (--merge) is not finished.
 #include <fcntl.h>
 #include <fmt/core.h>
+#include <omp.h>
 #include <sys/file.h>
 #include <unistd.h>
 
@@ -51,7 +52,6 @@ using sweep::Case;
 using sweep::case_state;
 using sweep::CaseLock;
 using sweep::CaseState;
-using sweep::env_int;
 using sweep::Folders;
 using sweep::hms;
 using sweep::message_of;
@@ -64,6 +64,7 @@ struct Options {
   std::string output = "out/scour_sweep";
   std::vector<std::string> sets;
   int jobs = 0, threads = 0;  ///< 0: chosen from the core count
+  int slurm_cpus = 0;         ///< SLURM_CPUS_PER_TASK, 0 if unset
   bool list = false, merge = false;
   int case_index = -1;
   std::string app;  ///< bridge_scour; "" = next to this executable
@@ -433,10 +434,7 @@ int merge(const Plan& plan, const Options& opt) {
       .set("scene", plan.scene)
       .set("cases", static_cast<int>(plan.cases.size()))
       .set("cases_ok", static_cast<int>(plan.cases.size()) - not_ok);
-  std::string sets = "[";
-  for (std::size_t k = 0; k < plan.sets.size(); ++k)
-    sets += (k ? ", " : "") + sph::io::json_quote(plan.sets[k]);
-  sj.set_raw("set", sets + "]");
+  sph::apps::set_json(sj, "set", plan.sets);
   sj.write((f.out / "sweep.json").string());
 
   std::vector<std::string> head = {"case", "hb [m]", "rho_s [kg/m^3]"};
@@ -485,6 +483,13 @@ int main(int argc, char** argv) {
                  "OpenMP threads of each case (default: 1; with --case, SLURM_CPUS_PER_TASK, "
                  "else OMP_NUM_THREADS, else all cores)")
       ->check(CLI::Range(1, 1024));
+  // Slurm's cores per task: read by CLI11 from the environment of a job-array task.
+  cli.add_option("--slurm-cpus-per-task", opt.slurm_cpus,
+                 "threads of the case with --case when --threads-per-case is not given (set by "
+                 "Slurm)")
+      ->envname("SLURM_CPUS_PER_TASK")
+      ->check(CLI::Range(1, 1024))
+      ->group("Slurm");
   auto* list = cli.add_flag("--list", opt.list, "print the cases: K hb rho_s folder, one a line");
   auto* one = cli.add_option("--case", opt.case_index, "run case K alone (job arrays)")
                   ->check(CLI::Range(0, 1 << 30));
@@ -498,7 +503,7 @@ int main(int argc, char** argv) {
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return cli.exit(e) == 0 ? 0 : ec::usage;
+    return sph::parse_failure(cli, e, "scour_sweep");
   }
 
   Plan plan;
@@ -548,9 +553,8 @@ int main(int argc, char** argv) {
     if (opt.merge) return merge(plan, opt) == 0 ? 0 : ec::run;
     if (opt.case_index >= 0) {
       int threads = opt.threads;
-      if (threads <= 0) threads = env_int("SLURM_CPUS_PER_TASK");
-      if (threads <= 0) threads = env_int("OMP_NUM_THREADS");
-      if (threads <= 0) threads = cores;
+      if (threads <= 0) threads = opt.slurm_cpus;
+      if (threads <= 0) threads = omp_get_max_threads();  // OMP_NUM_THREADS, else all cores
       Runner runner(plan, opt, app, threads);
       return runner.run({opt.case_index}, 1) == 0 ? 0 : ec::run;
     }

@@ -120,7 +120,7 @@ int main(int argc, char** argv) {
     if (output.empty() && resume.empty() && !dry_run)
       throw CLI::RequiredError("--output (or --resume DIR)");
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? ec::done : ec::usage;
+    return sph::parse_failure(app, e, "sph_run");
   }
   if (end_time >= 0) sets.push_back(fmt::format("time.end={:.17g}", end_time));
 

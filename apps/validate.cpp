@@ -49,16 +49,17 @@ int main(int argc, char** argv) {
   app.add_flag("--convergence", opt.convergence,
                "flume_case2: run dp = 3, 2 and 1.5 mm (or --dp) and plot the trap mass against dp, "
                "with the observed order and GCI");
-  std::string dp_list;
-  app.add_option("--dp", dp_list,
-                 "flume_case2: the ladder of --convergence [m], comma-separated, at least 3, e.g. "
-                 "0.01,0.007071,0.005 (implies --convergence)");
+  std::vector<double> dps;
+  convergence::add_dp_option(
+      app, dps,
+      "flume_case2: the ladder of --convergence [m], comma-separated, at least 3, e.g. "
+      "0.01,0.007071,0.005 (implies --convergence)");
   app.add_flag("--overwrite", opt.overwrite, "write into a non-empty output folder");
   app.add_flag("--quiet,-q", opt.quiet, "no progress lines");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 1;
+    return sph::parse_failure(app, e, "validate");
   }
   opt.command_line = sph::joined_command_line(argc, argv);
 
@@ -69,14 +70,15 @@ int main(int argc, char** argv) {
     fmt::print(stderr, "validate: error: unknown case '{}'; the cases are:{}\n", name, case_list);
     return sph::exit_code::usage;
   }
-  if (!dp_list.empty()) {
+  if (!dps.empty()) {
     opt.convergence = true;
     try {
-      for (double v : convergence::parse_dp_list(dp_list)) opt.ladder.push_back(v);
+      convergence::check_ladder(dps);
     } catch (const std::invalid_argument& e) {
-      fmt::print(stderr, "validate: error: --dp {}: {}\n", dp_list, e.what());
+      fmt::print(stderr, "validate: error: --dp: {}\n", e.what());
       return sph::exit_code::usage;
     }
+    for (double v : dps) opt.ladder.push_back(v);
   }
   if (opt.convergence && std::string(c->name) != "flume_case2") {
     fmt::print(stderr, "validate: error: --convergence and --dp apply only to flume_case2\n");

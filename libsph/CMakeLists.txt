@@ -25,7 +25,7 @@ target_include_directories(sph PUBLIC
 target_compile_features(sph PUBLIC cxx_std_20)
 target_link_libraries(sph
   PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
-  PRIVATE tomlplusplus::tomlplusplus fmt::fmt hdf5::hdf5)
+  PRIVATE tomlplusplus::tomlplusplus fmt::fmt hdf5::hdf5 nlohmann_json::nlohmann_json)
 # Version and git hash go into run.json of every run; the hash is read at every build
 # (cmake/sph_git_hash.cmake), not once at configure time.
 set(SPH_GIT_HASH_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/sph_git_hash.h)

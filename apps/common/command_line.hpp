@@ -1,5 +1,9 @@
 #pragma once
-/// What the apps share on the command line: their exit codes and run.json's command line.
+/// What the apps share on the command line: their exit codes, the report of a bad command line
+/// and run.json's command line.
+#include <fmt/core.h>
+
+#include <CLI/CLI.hpp>
 #include <string>
 
 namespace sph {
@@ -21,5 +25,14 @@ inline constexpr int run = 4;        ///< run failure (I/O, bad checkpoint)
 inline constexpr int stopped = 5;    ///< stopped early (signal, --max-steps): checkpoint written
 inline constexpr int numerical = 6;  ///< numerical failure: failed_state.h5 written
 }  // namespace exit_code
+
+/// The end of a failed CLI11 parse: --help and --version print and return 0; anything else is one
+/// line on stderr, "NAME: error: WHAT (see NAME --help)", and returns `usage`.
+inline int parse_failure(const CLI::App& app, const CLI::ParseError& e, const char* name,
+                         int usage = exit_code::usage) {
+  if (e.get_exit_code() == 0) return app.exit(e);
+  fmt::print(stderr, "{0}: error: {1} (see {0} --help)\n", name, e.what());
+  return usage;
+}
 
 }  // namespace sph

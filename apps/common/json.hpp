@@ -1,10 +1,11 @@
 #pragma once
-/// Reading the JSON files the apps collect (bridge_scour's summary.json, run.json, scour_sweep's
-/// status.json) with nlohmann-json: objects keep their members in file order (ordered_json).
+/// The JSON files the apps write and collect (summary.json, run.json, scour_sweep's status.json),
+/// read and nested with nlohmann-json: objects keep their members in file order (ordered_json).
 #include <cmath>
 #include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <sph/io/text_output.hpp>
 #include <string>
 #include <string_view>
 
@@ -41,5 +42,13 @@ inline std::string string_or_empty(const Json* j) {
 
 /// True if `j` is the boolean true.
 inline bool is_true(const Json* j) { return j && j->is_boolean() && j->get<bool>(); }
+
+/// The value of a flat record built with the library's io::JsonObject, to nest in another.
+inline Json json_of(const sph::io::JsonObject& o) { return Json::parse(o.str()); }
+
+/// Sets member `key` of `o` to the JSON value `v` (an array, an object, a nested record).
+inline void set_json(sph::io::JsonObject& o, const std::string& key, const Json& v) {
+  o.set_raw(key, v.dump(-1, ' ', false, Json::error_handler_t::replace));
+}
 
 }  // namespace sph::apps

@@ -42,10 +42,4 @@ inline std::filesystem::path executable_dir() {
   return ec ? std::filesystem::path(".") : self.parent_path();
 }
 
-/// The environment variable `name` as an integer, 0 if unset or not a number.
-inline int env_int(const char* name) {
-  const char* v = std::getenv(name);
-  return v ? std::atoi(v) : 0;
-}
-
 }  // namespace sweep

@@ -103,30 +103,6 @@ PhaseMass phase_mass(const sph::Particles<2>& p, std::size_t phases) {
   return out;
 }
 
-std::string nest(const std::string& json) {
-  std::string out;
-  for (char c : json) {
-    out += c;
-    if (c == '\n') out += "  ";
-  }
-  return out;
-}
-
-std::string json_array(const std::vector<std::string>& items) {
-  if (items.empty()) return "[]";
-  std::string out = "[\n";
-  for (std::size_t k = 0; k < items.size(); ++k)
-    out += "  " + nest(items[k]) + (k + 1 < items.size() ? ",\n" : "\n");
-  return out + "]";
-}
-
-std::string json_numbers(const std::vector<Real>& v) {
-  std::string out = "[";
-  for (std::size_t k = 0; k < v.size(); ++k)
-    out += (k ? ", " : "") + (std::isfinite(v[k]) ? shortest(v[k]) : std::string("null"));
-  return out + "]";
-}
-
 sph::io::JsonObject summary_head(const std::string& name, const Options& opt) {
   sph::io::JsonObject s;
   s.set("case", name).set("program", "libsph validate").set("version", sph::io::version());

@@ -51,7 +51,8 @@ struct Trap {
 /// The observed order and GCI of one quantity over the three finest runs (dp, value pairs in any
 /// order), as a JSON object and a line for the terminal.
 struct Convergence {
-  std::string json, line;
+  sph::apps::Json json;
+  std::string line;
 };
 Convergence study_of(const std::string& name, const std::string& unit,
                      std::vector<std::pair<Real, Real>> dp_value) {
@@ -59,11 +60,11 @@ Convergence study_of(const std::string& name, const std::string& unit,
   const auto& v = dp_value;
   sph::io::JsonObject o;
   o.set("quantity", name).set("unit", unit);
-  o.set_raw("dp_m", json_numbers({v[0].first, v[1].first, v[2].first}));
-  o.set_raw("values", json_numbers({v[0].second, v[1].second, v[2].second}));
+  sph::apps::set_json(o, "dp_m", {v[0].first, v[1].first, v[2].first});
+  sph::apps::set_json(o, "values", {v[0].second, v[1].second, v[2].second});
   if (!std::isfinite(v[0].second) || !std::isfinite(v[1].second) || !std::isfinite(v[2].second)) {
     o.set("kind", "not_measured").set("explanation", "not measured at every level");
-    return {o.str(), fmt::format("  {}: not measured at every level", name)};
+    return {sph::apps::json_of(o), fmt::format("  {}: not measured at every level", name)};
   }
   const sph::ConvergenceStudy st = sph::convergence_study(v[0].first, v[1].first, v[2].first,
                                                           v[0].second, v[1].second, v[2].second);
@@ -82,12 +83,12 @@ Convergence study_of(const std::string& name, const std::string& unit,
         st.p, st.f_ext, unit, 100 * st.gci_fine, st.gci_fine_abs, unit);
   else
     line += fmt::format("; half-range +/- {:.3g} {}", st.half_range, unit);
-  return {o.str(), line};
+  return {sph::apps::json_of(o), line};
 }
 
 void run(const Options& opt, const std::vector<Scene>& runs) {
   std::vector<std::pair<Real, Real>> mass_at_dp, arrival_at_dp;
-  std::vector<std::string> items;
+  sph::apps::Json items = sph::apps::Json::array();
   std::vector<std::vector<std::string>> rows;
   sph::io::CsvWriter conv(opt.output + "/convergence.csv",
                           {"dp_m", "trap_mass_kg_per_m", "trap_sand_particles", "arrival_time_s",
@@ -139,7 +140,7 @@ void run(const Options& opt, const std::vector<Scene>& runs) {
     o.set("trap_mass_kg_per_m", trap.mass(last)).set("trap_mass_time_s", trap.t[last]);
     o.set("arrival_time_s", arrival).set("arrival_time_reference_s", kReferenceArrival);
     o.set("arrival_time_ritter_s", ritter_arrival);
-    items.push_back(o.str());
+    items.push_back(sph::apps::json_of(o));
     wall += r.run.wall_time;
 
     fmt::print("flume_case2: dx = {} m, {} particles, {} steps to t = {} s in {:.0f} s wall time\n",
@@ -161,7 +162,7 @@ void run(const Options& opt, const std::vector<Scene>& runs) {
               "dry-bed arrival for comparison");
   summary.set("trap", "pit x > 2.4 m, below the flume floor y = 0 (floor drop 0.1 m)");
   summary.set("wall_time_s", wall);
-  summary.set_raw("runs", nest(json_array(items)));
+  sph::apps::set_json(summary, "runs", items);
   std::vector<Convergence> studies;
   if (runs.size() >= 3) {
     // The three finest levels (Celik et al. 2008; sph/diag/convergence.hpp).
@@ -171,9 +172,9 @@ void run(const Options& opt, const std::vector<Scene>& runs) {
     arrival_at_dp.resize(3);
     studies.push_back(study_of("trap_mass", "kg/m", mass_at_dp));
     studies.push_back(study_of("arrival_time", "s", arrival_at_dp));
-    std::vector<std::string> json;
+    sph::apps::Json json = sph::apps::Json::array();
     for (const auto& c : studies) json.push_back(c.json);
-    summary.set_raw("convergence", nest(json_array(json)));
+    sph::apps::set_json(summary, "convergence", json);
   }
   summary.write(opt.output + "/summary.json");
 

@@ -128,7 +128,7 @@ void run(const Options& opt, const std::vector<Scene>& runs) {
   summary.set("reference",
               "Lube et al. (2005), Lajeunesse et al. (2005): (L_inf - L0)/L0 = 1.2 a (short "
               "columns), 1.9 a^(2/3) (tall columns); envelope = [min, max] of the two laws");
-  std::vector<std::string> items;
+  sph::apps::Json items = sph::apps::Json::array();
   double wall = 0;
   for (std::size_t k = 0; k < results.size(); ++k) {
     const auto& r = results[k];
@@ -152,12 +152,12 @@ void run(const Options& opt, const std::vector<Scene>& runs) {
     o.set("sediment_mass_conserved", r.m0.mass == r.m1.mass && r.m0.count == r.m1.count);
     o.set("end_time_s", r.run.end_time).set("steps", r.run.steps);
     o.set("particles", static_cast<long>(r.run.particles)).set("wall_time_s", r.run.wall_time);
-    o.set_raw("config", nest(runs[k].cfg.resolved_json.empty() ? "{}" : runs[k].cfg.resolved_json));
-    items.push_back(o.str());
+    o.set_raw("config", runs[k].cfg.resolved_json.empty() ? "{}" : runs[k].cfg.resolved_json);
+    items.push_back(sph::apps::json_of(o));
     wall += r.run.wall_time;
   }
   summary.set("wall_time_s", wall);
-  summary.set_raw("results", nest(json_array(items)));
+  sph::apps::set_json(summary, "results", items);
   summary.write(opt.output + "/summary.json");
 
   fmt::print("granular_collapse: dx = {} m (L0/{:.0f}); each run to rest or {} s\n", shortest(dx),

@@ -138,7 +138,7 @@ sph::io::JsonObject mobile_bed_summary(const Scene& scene, const MobileBedSpec& 
   o.set("bed_thickness_m", spec.hb).set("floor_y_m", spec.floor_y);
   o.set("bed_top_m", spec.floor_y + spec.hb).set("profile_bin_m", r.bin);
   o.set("profile_x_end_m", spec.x_end).set("bed_x_end_m", spec.bed_x_end);
-  std::vector<std::string> profiles;
+  sph::apps::Json profiles = sph::apps::Json::array();
   for (std::size_t j = 0; j < r.profile_t.size(); ++j) {
     const Real t = r.profile_t[j];
     sph::io::JsonObject q;
@@ -149,23 +149,23 @@ sph::io::JsonObject mobile_bed_summary(const Scene& scene, const MobileBedSpec& 
     q.set("bed_at_gate_m", at(r.bed[j], r.bin, spec.x_gate));
     q.set("lowest_bed_m", lowest(r.bed[j], r.bin, spec.bed_x_end));
     q.set("deepest_erosion_m", spec.floor_y + spec.hb - lowest(r.bed[j], r.bin, spec.bed_x_end));
-    profiles.push_back(q.str());
+    profiles.push_back(sph::apps::json_of(q));
   }
-  o.set_raw("profiles", nest(json_array(profiles)));
-  std::vector<std::string> phases;
+  sph::apps::set_json(o, "profiles", profiles);
+  sph::apps::Json phases = sph::apps::Json::array();
   for (std::size_t k = 0; k < cfg.phases.size(); ++k) {
     sph::io::JsonObject q;
     q.set("phase", cfg.phases[k].name);
     q.set("particles_initial", r.m0.count[k]).set("particles_final", r.m1.count[k]);
     q.set("mass_initial_kg_per_m", r.m0.mass[k]).set("mass_final_kg_per_m", r.m1.mass[k]);
     q.set("mass_conserved", r.m0.mass[k] == r.m1.mass[k] && r.m0.count[k] == r.m1.count[k]);
-    phases.push_back(q.str());
+    phases.push_back(sph::apps::json_of(q));
   }
-  o.set_raw("mass", nest(json_array(phases)));
+  sph::apps::set_json(o, "mass", phases);
   o.set("end_time_s", r.run.end_time).set("steps", r.run.steps);
   o.set("particles", static_cast<long>(r.run.particles)).set("wall_time_s", r.run.wall_time);
   o.set("snapshots", r.run.snapshots);
-  o.set_raw("config", nest(cfg.resolved_json.empty() ? "{}" : cfg.resolved_json));
+  o.set_raw("config", cfg.resolved_json.empty() ? "{}" : cfg.resolved_json);
   return o;
 }
 

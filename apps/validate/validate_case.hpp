@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "common/json.hpp"
+
 namespace validate {
 
 using sph::Index;
@@ -97,11 +99,6 @@ PhaseMass phase_mass(const sph::Particles<2>& p, std::size_t phases);
 
 // --- writing -------------------------------------------------------------------------------
 
-/// A JSON array of already-encoded values, pretty-printed (two-space indent for nesting).
-std::string json_array(const std::vector<std::string>& items);
-/// Indents the lines of a JSON text after the first by two spaces, for nesting.
-std::string nest(const std::string& json);
-std::string json_numbers(const std::vector<Real>& v);
 /// summary.json: case, version, git hash, command line, then the case's keys.
 sph::io::JsonObject summary_head(const std::string& name, const Options& opt);
 /// Runs scripts/plot_validation.py CASE DIR; a failure is a warning (returns false).

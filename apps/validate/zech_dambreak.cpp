@@ -43,7 +43,7 @@ void run(const Options& opt, const std::vector<Scene>& runs) {
               "upper bound");
   summary.set("front_reached_end_wall_s", reached);
   const auto body = mobile_bed_summary(s, spec, r);
-  summary.set_raw("run", nest(body.str()));
+  sph::apps::set_json(summary, "run", sph::apps::json_of(body));
   summary.set("run_folder", s.folder);
   summary.write(opt.output + "/summary.json");
 

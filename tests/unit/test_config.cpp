@@ -284,11 +284,11 @@ TEST_CASE("resolved_json shows every key with its default", "[config]") {
     INFO("key " << key);
     CHECK(j.find("\"" + std::string(key) + "\": ") != std::string::npos);
   }
-  // Defaults and overrides with their values: shortest exact numbers, vectors on one line.
-  require_contains(
-      j, {"\"h_over_dx\": 1.3", "\"kernel\": \"cubic_spline\"", "\"cfl\": 0.2,", "\"dt\": 1e-05",
-          "\"c0\": 20.0", "\"g\": [0.0, -9.81]", "\"end\": 0.75", "\"shape\": \"tank\"",
-          "\"layers\": 0", "\"walls\": [\n", "\"gates\": []", "\"title\": \"minimal\""});
+  // Defaults and overrides: shortest exact numbers, "20.0" for a double, an element a line.
+  require_contains(j, {"\"h_over_dx\": 1.3", "\"kernel\": \"cubic_spline\"", "\"cfl\": 0.2,",
+                       "\"dt\": 1e-05", "\"c0\": 20.0", "\"g\": [\n      0.0,\n      -9.81\n    ]",
+                       "\"end\": 0.75", "\"shape\": \"tank\"", "\"layers\": 0", "\"walls\": [\n",
+                       "\"gates\": []", "\"title\": \"minimal\""});
   CHECK(j.find("0.10000000000000001") == std::string::npos);
 
   // Strings are escaped.

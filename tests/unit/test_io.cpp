@@ -441,7 +441,10 @@ TEST_CASE("JsonObject encodes values, replaces keys in place and pretty-prints",
         "  \"ok\": true,\n"
         "  \"bad\": null,\n"
         "  \"inf\": null,\n"
-        "  \"size\": [1, 2]\n"
+        "  \"size\": [\n"
+        "    1,\n"
+        "    2\n"
+        "  ]\n"
         "}");
 
   j.set("dt", 2.5e-7).set("ok", false).set("name", std::string("x"));
@@ -454,16 +457,23 @@ TEST_CASE("JsonObject encodes values, replaces keys in place and pretty-prints",
         "  \"ok\": false,\n"
         "  \"bad\": null,\n"
         "  \"inf\": null,\n"
-        "  \"size\": [1, 2]\n"
+        "  \"size\": [\n"
+        "    1,\n"
+        "    2\n"
+        "  ]\n"
         "}");
 
-  // Numbers round-trip exactly.
-  JsonObject k;
-  const double third = 1.0 / 3.0;
-  k.set("v", third);
-  const std::string s = k.str();
-  const auto colon = s.find(": ");
-  CHECK(std::strtod(s.c_str() + colon + 2, nullptr) == third);
+  // A double stays a double to a reader (2.0, not 2); raw text must be JSON.
+  CHECK(JsonObject().set("x", 2.0).str() == "{\n  \"x\": 2.0\n}");
+  CHECK_THROWS_AS(JsonObject().set_raw("x", "[1, 2"), std::invalid_argument);
+  CHECK_THROWS_AS(JsonObject().set_raw("x", " "), std::invalid_argument);
+
+  // Numbers round-trip exactly, the awkward ones included.
+  for (const double v : {1.0 / 3.0, 0.1 + 0.2, 1e-300, 5e-324, 1.7976931348623157e308, -2.5e-7}) {
+    const std::string s = JsonObject().set("v", v).str();
+    const auto colon = s.find(": ");
+    CHECK(std::strtod(s.c_str() + colon + 2, nullptr) == v);
+  }
 }
 
 TEST_CASE("JsonObject::write is atomic and reports the path on failure", "[io]") {

@@ -4,10 +4,10 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <sph/io/text_output.hpp>
 #include <stdexcept>
 #include <system_error>
@@ -50,14 +50,6 @@ void append_csv_number(std::string& out, double v) {
     std::snprintf(buf, sizeof buf, "%.10g", v);
   }
   out += buf;
-}
-
-/// Shortest text that reads back as exactly `v` (finite values only); valid JSON number syntax.
-std::string json_number(double v) {
-  if (!std::isfinite(v)) return "null";
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
 }
 
 /// write() all of `text`, retrying after EINTR and short writes. Returns 0 or an errno value.
@@ -184,54 +176,25 @@ void CsvWriter::row_text(const std::vector<std::string>& cells) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// JSON
+// JSON, written by nlohmann-json: its escaper, and its number form (the shortest text that reads
+// back as the same double; integral doubles keep a ".0"; NaN and infinities become null).
 
-std::string json_quote(const std::string& s) {
-  std::string out;
-  out.reserve(s.size() + 2);
-  out += '"';
-  for (const char ch : s) {
-    const auto c = static_cast<unsigned char>(ch);
-    switch (c) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\b':
-        out += "\\b";
-        break;
-      case '\f':
-        out += "\\f";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      case '\r':
-        out += "\\r";
-        break;
-      case '\t':
-        out += "\\t";
-        break;
-      default:
-        if (c < 0x20 || c == 0x7f) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", c);
-          out += buf;
-        } else {
-          out += ch;  // UTF-8 bytes pass through unchanged
-        }
-    }
-  }
-  out += '"';
-  return out;
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+/// Invalid UTF-8 (a file name in another encoding) is written as U+FFFD rather than thrown.
+std::string dump(const Json& j, int indent = -1) {
+  return j.dump(indent, ' ', false, Json::error_handler_t::replace);
 }
 
+}  // namespace
+
+std::string json_quote(const std::string& s) { return dump(Json(s)); }
+
 JsonObject& JsonObject::set_raw(const std::string& key, const std::string& json) {
-  if (json.find_first_not_of(" \t\r\n") == std::string::npos) {
-    throw std::invalid_argument("JSON key '" + key + "': empty raw value");
-  }
+  if (!Json::accept(json))
+    throw std::invalid_argument("JSON key '" + key + "': the raw value is not valid JSON");
   auto it =
       std::find_if(items_.begin(), items_.end(), [&](const auto& kv) { return kv.first == key; });
   if (it != items_.end()) {
@@ -243,30 +206,22 @@ JsonObject& JsonObject::set_raw(const std::string& key, const std::string& json)
 }
 
 JsonObject& JsonObject::set(const std::string& key, double value) {
-  return set_raw(key, json_number(value));
+  return set_raw(key, dump(Json(value)));
 }
 JsonObject& JsonObject::set(const std::string& key, long value) {
-  return set_raw(key, std::to_string(value));
+  return set_raw(key, dump(Json(value)));
 }
 JsonObject& JsonObject::set(const std::string& key, bool value) {
-  return set_raw(key, value ? "true" : "false");
+  return set_raw(key, dump(Json(value)));
 }
 JsonObject& JsonObject::set(const std::string& key, const std::string& value) {
-  return set_raw(key, json_quote(value));
+  return set_raw(key, dump(Json(value)));
 }
 
 std::string JsonObject::str() const {
-  if (items_.empty()) return "{}";
-  std::string out = "{\n";
-  for (std::size_t i = 0; i < items_.size(); ++i) {
-    out += "  ";
-    out += json_quote(items_[i].first);
-    out += ": ";
-    out += items_[i].second;
-    out += i + 1 < items_.size() ? ",\n" : "\n";
-  }
-  out += '}';
-  return out;
+  Json out = Json::object();
+  for (const auto& [key, value] : items_) out[key] = Json::parse(value);
+  return dump(out, 2);
 }
 
 void JsonObject::write(const std::string& path) const { write_text_atomic(path, str() + "\n"); }

@@ -356,16 +356,14 @@ SceneConfig build(toml::table& root, const std::string& source,
   read_table(ctx, root, cfg, "neighbors", &cfg.neighbors);
   check_block_wall_overlaps(ctx, root, cfg);
 
-  cfg.resolved_json.clear();
-  write_config_json(root, 0, cfg.resolved_json, &cfg.phases);
-  cfg.resolved_json += "\n";
+  cfg.resolved_json = config_json_text(root, &cfg.phases) + "\n";
   toml::table physics = root;
   physics.erase("checkpoint");
   if (auto* time = physics.get_as<toml::table>("time")) {
     time->erase("end");
     time->erase("progress_interval");
   }
-  write_config_json(physics, 0, cfg.physics_json, &cfg.phases);
+  cfg.physics_json = config_json_text(physics, &cfg.phases);
   return cfg;
 }
 

@@ -33,6 +33,9 @@ bool is_bare_key_char(char c) {
   throw ConfigError(std::string(kSetSource), key, msg);
 }
 
+/// The key path of an override, checked strictly. Not toml::path: toml++ 3.3 accepts
+/// "blocks[0.max" and "a..b" as paths and reports no reason when it rejects one, and its
+/// at_path() lookup is read-only, while --set must create missing tables and name what is wrong.
 std::vector<PathSegment> parse_override_path(const std::string& path, const std::string& text) {
   std::vector<PathSegment> segs;
   std::size_t i = 0;
