@@ -35,7 +35,7 @@ void dummy_wall_state(const CellGrid<D>& grid, Particles<D>& p, const K& W, cons
     NeighborBatch<D> batch;
 #pragma omp for schedule(static)
     for (Index i = 0; i < n; ++i) {
-      if (p.is_fluid(i)) continue;
+      if (!p.is_wall(i)) continue;
       Real sw = 0, spw = 0, sd = 0;
       Vec<D> srx = Vec<D>::Zero(), svw = Vec<D>::Zero();
       const Vec<D> n_i = p.wall_normal[i];
@@ -49,7 +49,7 @@ void dummy_wall_state(const CellGrid<D>& grid, Particles<D>& p, const K& W, cons
             for (int k = 0; k < count; ++k) {
               const Index j = nb.j[k];
               const Real dx = nb.dx[0][k], dy = nb.dx[1][k];
-              const Real w = p.kind[j] == Kind::fluid ? W.w(std::sqrt(nb.r2[k])) : Real(0);
+              const Real w = p.kind[j] != Kind::wall ? W.w(std::sqrt(nb.r2[k])) : Real(0);
               const bool nearer = w > w_near;
               w_near = nearer ? w : w_near;
               phase_near = nearer ? p.phase[j] : phase_near;

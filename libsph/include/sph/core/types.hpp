@@ -20,7 +20,9 @@ template <int D>
 using Mat = Eigen::Matrix<Real, D, D>;  ///< a D x D tensor (strain rate [1/s], stress [Pa])
 using Vec2 = Vec<2>;
 
-/// What a particle is: a fluid particle that moves, or a wall particle that does not.
-enum class Kind : std::int32_t { fluid = 0, wall = 1 };
+/// What a particle is: a fluid particle that moves; a wall particle that does not; a buffer
+/// particle of an open boundary (boundary/open_boundary.hpp), outside the domain with a
+/// prescribed state, which its fluid neighbours see as fluid.
+enum class Kind : std::int32_t { fluid = 0, wall = 1, buffer = 2 };
 
 }  // namespace sph

@@ -120,6 +120,7 @@ class Particles {
 
   Index size() const noexcept { return static_cast<Index>(x.size()); }
   bool is_fluid(Index i) const noexcept { return kind[i] == Kind::fluid; }
+  bool is_wall(Index i) const noexcept { return kind[i] == Kind::wall; }
 
   /// Appends one particle; rates and optional fields are zero.
   void push_back(const Vec<D>& xi, const Vec<D>& vi, Real rhoi, Real mi, std::int32_t ph, Kind k,

@@ -29,6 +29,22 @@ void save_simulation(io::CheckpointData& d, const Sim& sim) {
   d.put("viscous.solves", v.solves);
   d.put("viscous.iterations", v.iterations);
   d.put("viscous.max_iterations", v.max_iterations);
+  if (!sim.open_boundaries().empty()) {  // what the boundaries have let through
+    std::vector<Real> shift, mass_in, mass_out;
+    std::vector<long> entered, left;
+    for (const auto& c : sim.open_boundaries().counters()) {
+      shift.push_back(c.shift);
+      entered.push_back(c.entered);
+      left.push_back(c.left);
+      mass_in.insert(mass_in.end(), c.mass_in.begin(), c.mass_in.end());
+      mass_out.insert(mass_out.end(), c.mass_out.begin(), c.mass_out.end());
+    }
+    d.put_vector("open.shift", shift);
+    d.put_vector("open.entered", entered);
+    d.put_vector("open.left", left);
+    d.put_vector("open.mass_in", mass_in);
+    d.put_vector("open.mass_out", mass_out);
+  }
   const auto& p = sim.particles();
   d.put("particles.count", p.size());
   p.registry().for_each_bytes([&](const std::string& name, const void* data, std::size_t bytes) {
@@ -66,6 +82,30 @@ void restore_simulation(const io::CheckpointData& d, Sim& sim) {
   v.iterations = d.get<long>("viscous.iterations");
   v.max_iterations = d.get<int>("viscous.max_iterations");
   sim.restore_viscous_totals(v);
+  if (!sim.open_boundaries().empty()) {
+    auto c = sim.open_boundaries().counters();
+    const auto shift = d.get_vector<Real>("open.shift");
+    const auto entered = d.get_vector<long>("open.entered");
+    const auto left = d.get_vector<long>("open.left");
+    const auto mass_in = d.get_vector<Real>("open.mass_in");
+    const auto mass_out = d.get_vector<Real>("open.mass_out");
+    const std::size_t phases = c.empty() ? 0 : c.front().mass_in.size();
+    if (shift.size() != c.size() || mass_in.size() != c.size() * phases ||
+        mass_out.size() != mass_in.size() || entered.size() != c.size() || left.size() != c.size())
+      throw std::runtime_error("checkpoint '" + d.source + "' has the counters of " +
+                               std::to_string(shift.size()) + " open boundaries, the scene has " +
+                               std::to_string(c.size()));
+    for (std::size_t b = 0; b < c.size(); ++b) {
+      c[b].shift = shift[b];
+      c[b].entered = entered[b];
+      c[b].left = left[b];
+      for (std::size_t k = 0; k < phases; ++k) {
+        c[b].mass_in[k] = mass_in[b * phases + k];
+        c[b].mass_out[k] = mass_out[b * phases + k];
+      }
+    }
+    sim.restore_open_boundaries(std::move(c));
+  }
   const auto gates = d.get_vector<std::uint8_t>("clock.gates_removed");
   sim.restore_clock(
       d.get<Real>("clock.time"), d.get<Real>("clock.dt"), d.get<long>("clock.steps"),

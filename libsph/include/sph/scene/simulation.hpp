@@ -39,7 +39,9 @@ class Simulation {
       : opt_(std::move(options)),
         model_(std::move(model)),
         W_(kernel),
-        grid_(opt_.domain_min, opt_.domain_max,
+        open_(opt_.open_boundaries, opt_.domain_min[0], opt_.domain_max[0], model_.dx,
+              model_.eos.size()),
+        grid_(grid_min(opt_, open_), grid_max(opt_, open_),
               kernel.support() * (model_.evolving_h ? Model<D>::h_ratio_max : 1), opt_.periodic_x,
               opt_.cells_per_support),
         t_(opt_.start_time) {
@@ -52,6 +54,7 @@ class Simulation {
     if (model_.saturated_sediment())
       pore_ = PorePressureColumns<D>(opt_.domain_min[0], opt_.domain_max[0], model_.dx, model_.h);
     fill(p_, static_cast<const Model<D>&>(model_));
+    if (!open_.empty()) open_.fill(p_, model_.eos, -model_.gravity[1], t_);
     control_ = opt_.step;
     implicit_control_ = opt_.implicit;
     split_ = opt_.implicit_excess;
@@ -100,6 +103,7 @@ class Simulation {
     t_ += dt;
     dt_ = dt;
     ++steps_;
+    if (!open_.empty()) open_.update(p_, model_.eos, -model_.gravity[1], t_, dt);
   }
 
   /// Pressure from the EOS, wall state, [apparent viscosity], [viscous stress], then continuity
@@ -157,6 +161,11 @@ class Simulation {
   DtLimit last_limit() const noexcept { return limit_.limit; }
   long steps() const noexcept { return steps_; }
   const PassTimes& pass_times() const noexcept { return times_; }
+  /// The open boundaries and what they have let through (restart state: counters()).
+  const OpenBoundaries<D>& open_boundaries() const noexcept { return open_; }
+  void restore_open_boundaries(std::vector<OpenBoundaryCounters> c) {
+    open_.restore_counters(std::move(c));
+  }
   /// Which [[gates]] have been removed (restart).
   const std::vector<bool>& gates_removed() const noexcept { return gate_removed_; }
   /// The dt limit of the last step, unclipped by the end time [s] (restart).
@@ -188,6 +197,17 @@ class Simulation {
       throw std::invalid_argument(std::string("Simulation: kernel ") + K::name +
                                   " does not match the scene's " + cfg.discretisation.kernel);
     return cfg;
+  }
+  /// The neighbour grid covers the domain and the open boundaries' buffers outside it.
+  static Vec<D> grid_min(const SimulationOptions<D>& o, const OpenBoundaries<D>& ob) {
+    Vec<D> lo = o.domain_min;
+    lo[0] -= ob.reach(0);
+    return lo;
+  }
+  static Vec<D> grid_max(const SimulationOptions<D>& o, const OpenBoundaries<D>& ob) {
+    Vec<D> hi = o.domain_max;
+    hi[0] += ob.reach(1);
+    return hi;
   }
   void wrap() {
     if (opt_.periodic_x) wrap_periodic_x(p_, opt_.domain_min[0], grid_.period_x());
@@ -243,6 +263,7 @@ class Simulation {
   Model<D> model_;
   K W_;
   Particles<D> p_;
+  OpenBoundaries<D> open_;
   CellGrid<D> grid_;
   PorePressureColumns<D> pore_;
   TimeStepControl control_;

@@ -2,6 +2,7 @@
 /// What a Simulation needs besides its model, kernel and particles: the box, the neighbour
 /// search, the step control and the gates.
 #include <cstdint>
+#include <sph/boundary/open_boundary.hpp>
 #include <sph/core/types.hpp>
 #include <sph/integrate/time_step.hpp>
 #include <sph/integrate/viscous_solve_stats.hpp>
@@ -29,6 +30,8 @@ struct SimulationOptions {
   ImplicitViscosityControl implicit;  ///< the implicit viscous solve (model.implicit_viscous)
   bool implicit_excess = false;  ///< implicit only for the viscosity the explicit step cannot carry
   std::vector<TimedRemoval> gates;
+  /// Inflow and outflow boundaries on the x sides of the domain (boundary/open_boundary.hpp).
+  std::vector<OpenBoundarySpec> open_boundaries;
   /// What a checkpoint must match to resume this simulation (a scene: its physics_json).
   std::string identity;
 };

@@ -31,7 +31,7 @@ void phase_apparent_viscosity(const CellGrid<D>& grid, Particles<D>& p, const K&
   // of the Morton order (each particle is computed alone: the result does not depend on it).
 #pragma omp parallel for schedule(dynamic, 256)
   for (Index i = 0; i < n; ++i) {
-    if (!p.is_fluid(i) || p.phase[i] != ph) continue;
+    if (p.is_wall(i) || p.phase[i] != ph) continue;
     if (!hbp && !stress) {
       p.eta[i] = mu;
       continue;

@@ -177,7 +177,7 @@ void continuity_and_momentum(const CellGrid<D>& grid, Particles<D>& p, const K& 
                 // Blends by fj in {0, 1} (exact), never conditional loads, which the compiler would
                 // sink into a branch and then not vectorise; a wall neighbour reads the phase
                 // table with i's own phase.
-                const bool fluid_j = kind[j] == Kind::fluid;
+                const bool fluid_j = kind[j] != Kind::wall;
                 const Real fj = fluid_j ? Real(1) : Real(0);
                 const int phase_j = phase[j], phj = fluid_j ? phase_j : phi;
                 const Real mrr = mj * inv_rhoi * inv_rhoj;

@@ -134,7 +134,7 @@ void ImplicitViscosity<D>::assemble_walls(const CellGrid<D>& grid, const Particl
         grid.for_each_neighbor_batch(p.x, walls_[w], nb, [&](const NeighborBatch<D>& b, int cnt) {
           for (int k = 0; k < cnt; ++k) {
             const Index f = b.j[k];
-            if (p.kind[f] != Kind::fluid) continue;
+            if (p.kind[f] == Kind::wall) continue;
             const Real wf = W.w(std::sqrt(b.r2[k]));
             sw += wf;
             if (local_[f] < 0) {
@@ -190,7 +190,7 @@ bool ImplicitViscosity<D>::assemble(const CellGrid<D>& grid, const Particles<D>&
       grid.for_each_neighbor_batch(p.x, i, nb, [&](const NeighborBatch<D>& b, int cnt) {
         for (int k = 0; k < cnt; ++k) {
           const Index j = b.j[k];
-          const bool wall = p.kind[j] != Kind::fluid;
+          const bool wall = p.kind[j] == Kind::wall;
           const Index lj = wall ? -1 : local_[j];
           if (!wall && lj < 0) continue;  // a neighbour of an explicit phase: in a(*)
           const Real r2 = b.r2[k], rr = std::sqrt(r2);
@@ -289,7 +289,7 @@ ViscousSolveStats ImplicitViscosity<D>::solve(const CellGrid<D>& grid, Particles
     if (implicitly_viscous(p, model, i)) {
       local_[i] = static_cast<Index>(rows_.size());
       rows_.push_back(i);
-    } else if (p.kind[i] != Kind::fluid && pair_no_slip_ratio(p, model, i) > 0) {
+    } else if (p.kind[i] == Kind::wall && pair_no_slip_ratio(p, model, i) > 0) {
       wall_local_[i] = static_cast<Index>(walls_.size());
       walls_.push_back(i);
     }

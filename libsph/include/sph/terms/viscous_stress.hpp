@@ -22,7 +22,7 @@ inline Real pair_viscosity(Real mu_i, Real mu_j) noexcept {
 /// The velocity a particle shows to the viscous terms.
 template <int D>
 inline const Vec<D>& viscous_velocity(const Particles<D>& p, Index j) noexcept {
-  return (!p.is_fluid(j) && p.has_wall_velocity()) ? p.vw[j] : p.v[j];
+  return (p.is_wall(j) && p.has_wall_velocity()) ? p.vw[j] : p.v[j];
 }
 
 /// The velocity gradient at a particle and, when asked, a kernel volume fraction around it.
@@ -56,7 +56,7 @@ GradientAndFraction<D> velocity_gradient_and_fraction(const CellGrid<D>& grid,
       const Real r = std::sqrt(nb.r2[k]), dx = nb.dx[0][k], dy = nb.dx[1][k];
       const Real Vj = p.m[j] / p.rho[j];
       const Real F = evolving ? scaled_grad_factor(W, r, (hi + p.h[j]) * inv_2h) : W.grad_factor(r);
-      const bool fluid_j = p.kind[j] == Kind::fluid;
+      const bool fluid_j = p.kind[j] != Kind::wall;
       const Real dux = (fluid_j ? v[j][0] : vw[j][0]) - ui[0];
       const Real duy = (fluid_j ? v[j][1] : vw[j][1]) - ui[1];
       const Real c = Vj * F;
