@@ -159,7 +159,7 @@ TEST_CASE("implicit solve satisfies the backward-Euler Morris equations", "[impl
   CHECK(worst < 1e-8 * scale);  // and they satisfy the equations
 }
 
-TEST_CASE("implicit solve: no stiff phase runs the explicit code; rigid motion is kept",
+TEST_CASE("implicit solve: no stiff phase runs the explicit code, and rigid motion is kept",
           "[implicit]") {
   // Water only, c0 = 20 m/s: its explicit viscous step is far above the acoustic one, so
   // "implicit" treats no phase and the run is the explicit one, bit for bit.

@@ -176,7 +176,7 @@ TEST_CASE("mass: the depth integral over the whole wave equals the initial volum
   }
 }
 
-TEST_CASE("continuity at the fan's head and tail; depth non-increasing along x",
+TEST_CASE("continuity at the fan's head and tail, depth non-increasing along x",
           "[diag][shallow_water]") {
   const double h_l = 1, g = 9.81, t = 2;
   const double c_l = std::sqrt(g * h_l);

@@ -163,7 +163,7 @@ TEST_CASE("an open channel keeps its inflow depth and discharge for 20 flow-thro
 }
 
 TEST_CASE(
-    "open boundaries: a restart is bit-exact through creation and removal; 1 and 2 "
+    "open boundaries: a restart is bit-exact through creation and removal, and 1 and 2 "
     "threads agree",
     "[open_boundary]") {
   const Channel c{.L = 0.5, .H = 0.1, .dx = 0.02, .U = 1.0};
