@@ -168,31 +168,30 @@ TEST_CASE(
     "[open_boundary]") {
   const Channel c{.L = 0.5, .H = 0.1, .dx = 0.02, .U = 1.0};
   const Real t_save = 0.3, t_end = 0.6;  // about 15 columns enter before and after the save
-  const auto run = [&](int threads, bool restart) {
-    omp_set_num_threads(threads);
-    auto sim = channel(c);
-    while (sim.time() < t_save) sim.step(t_save);
+  // Every particle's state, kind and group, and the counts of the inflow, in storage order.
+  const auto state = [](const Simulation<2, CubicSpline<2>>& sim) {
     std::vector<Real> out;
-    if (restart) {
-      io::CheckpointData d;
-      save_simulation(d, sim);
-      auto resumed = channel(c);
-      restore_simulation(d, resumed);
-      while (resumed.time() < t_end) resumed.step(t_end);
-      const auto& p = resumed.particles();
-      for (Index i = 0; i < p.size(); ++i)
-        out.insert(out.end(), {p.x[i][0], p.x[i][1], p.v[i][0], p.v[i][1], p.rho[i],
-                               Real(p.kind[i]), Real(p.group[i])});
-      out.push_back(Real(resumed.open_boundaries().counters()[0].entered));
-      return out;
-    }
-    while (sim.time() < t_end) sim.step(t_end);
     const auto& p = sim.particles();
     for (Index i = 0; i < p.size(); ++i)
       out.insert(out.end(), {p.x[i][0], p.x[i][1], p.v[i][0], p.v[i][1], p.rho[i], Real(p.kind[i]),
                              Real(p.group[i])});
     out.push_back(Real(sim.open_boundaries().counters()[0].entered));
     return out;
+  };
+  const auto run = [&](int threads, bool restart) {
+    omp_set_num_threads(threads);
+    auto sim = channel(c);
+    while (sim.time() < t_save) sim.step(t_save);
+    if (!restart) {
+      while (sim.time() < t_end) sim.step(t_end);
+      return state(sim);
+    }
+    io::CheckpointData d;
+    save_simulation(d, sim);
+    auto resumed = channel(c);
+    restore_simulation(d, resumed);
+    while (resumed.time() < t_end) resumed.step(t_end);
+    return state(resumed);
   };
   const int max_threads = omp_get_max_threads();
   const auto straight = run(1, false);

@@ -192,30 +192,34 @@ std::string dump(const Json& j, int indent = -1) {
 
 std::string json_quote(const std::string& s) { return dump(Json(s)); }
 
-JsonObject& JsonObject::set_raw(const std::string& key, const std::string& json) {
-  if (!Json::accept(json))
-    throw std::invalid_argument("JSON key '" + key + "': the raw value is not valid JSON");
+JsonObject& JsonObject::store(const std::string& key, std::string json) {
   auto it =
       std::find_if(items_.begin(), items_.end(), [&](const auto& kv) { return kv.first == key; });
   if (it != items_.end()) {
-    it->second = json;
+    it->second = std::move(json);
   } else {
-    items_.emplace_back(key, json);
+    items_.emplace_back(key, std::move(json));
   }
   return *this;
 }
 
+JsonObject& JsonObject::set_raw(const std::string& key, const std::string& json) {
+  if (!Json::accept(json))
+    throw std::invalid_argument("JSON key '" + key + "': the raw value is not valid JSON");
+  return store(key, json);
+}
+
 JsonObject& JsonObject::set(const std::string& key, double value) {
-  return set_raw(key, dump(Json(value)));
+  return store(key, dump(Json(value)));
 }
 JsonObject& JsonObject::set(const std::string& key, long value) {
-  return set_raw(key, dump(Json(value)));
+  return store(key, dump(Json(value)));
 }
 JsonObject& JsonObject::set(const std::string& key, bool value) {
-  return set_raw(key, dump(Json(value)));
+  return store(key, dump(Json(value)));
 }
 JsonObject& JsonObject::set(const std::string& key, const std::string& value) {
-  return set_raw(key, dump(Json(value)));
+  return store(key, dump(Json(value)));
 }
 
 std::string JsonObject::str() const {

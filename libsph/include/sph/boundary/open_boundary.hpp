@@ -11,9 +11,10 @@
 ///    particle that crosses the side becomes fluid, and a new one is created at the back of its
 ///    row, `layers` dx behind it;
 ///  - outflow: a fluid particle that crosses the side becomes a buffer particle; its velocity is
-///    held at its value at the crossing (zero gradient along the flow) or prescribed, and its
-///    pressure is hydrostatic from the prescribed depth or held (zero gradient); it is removed
-///    `layers` dx beyond the side. Sediment that reaches an outflow is removed at once.
+///    prescribed or extrapolated from the fluid with zero gradient along the flow (the mean of
+///    the fluid of its row next to the side), and its pressure is hydrostatic from the
+///    prescribed depth or held (zero gradient); it is removed `layers` dx beyond the side.
+///    Sediment that reaches an outflow is removed at once.
 /// The mass that enters and leaves is counted by phase at the crossing, so that the fluid mass
 /// inside + mass out - mass in = the initial fluid mass. Creation, conversion and removal are
 /// serial loops in particle order, so that new particles get the same index in every run.
@@ -86,7 +87,6 @@ class OpenBoundaries {
   static_assert(D == 2, "open boundaries are 2D");
 
  public:
-  OpenBoundaries() = default;
   /// `x_min`, `x_max`: the domain's sides [m]; `dx`: the particle spacing [m].
   OpenBoundaries(std::vector<OpenBoundarySpec> specs, Real x_min, Real x_max, Real dx,
                  std::size_t phases)
@@ -104,7 +104,6 @@ class OpenBoundaries {
   }
 
   bool empty() const noexcept { return specs_.empty(); }
-  const std::vector<OpenBoundarySpec>& specs() const noexcept { return specs_; }
   const std::vector<OpenBoundaryCounters>& counters() const noexcept { return counters_; }
   void restore_counters(std::vector<OpenBoundaryCounters> c) {
     if (c.size() != counters_.size())
@@ -128,13 +127,10 @@ class OpenBoundaries {
     for (std::size_t b = 0; b < specs_.size(); ++b) {
       const OpenBoundarySpec& s = specs_[b];
       const Tait& eos = eos_of.at(static_cast<std::size_t>(s.phase));
-      const Real depth = s.depth.given() ? s.depth.at(t) : s.to - s.from;
-      const Real u = s.velocity.given() ? s.velocity.at(t) : 0;
-      for (int row = 0; row < rows(s); ++row) {
-        const Real y = row_y(s, row);
-        if (y >= s.from + depth) continue;
-        for (int k = 0; k < s.layers; ++k) add_buffer(p, s, eos, g, lattice_x(s, b, k), y, u, t);
-      }
+      const Real surface = surface_at(s, t), u = s.velocity.given() ? s.velocity.at(t) : 0;
+      for (int row = 0; row < rows(s) && row_y(s, row) < surface; ++row)
+        for (int k = 0; k < s.layers; ++k)
+          add_buffer(p, s, eos, g, lattice_x(s, b, k), row_y(s, row), u, surface);
     }
   }
 
@@ -156,6 +152,14 @@ class OpenBoundaries {
     return std::max(0, static_cast<int>(std::floor((s.to - s.from) / dx_ + 1e-9)));
   }
   Real row_y(const OpenBoundarySpec& s, int row) const { return s.from + (row + 0.5) * dx_; }
+  /// The row of height y, -1 or rows(s) beyond the segment.
+  int row_of(const OpenBoundarySpec& s, Real y) const {
+    return std::clamp(static_cast<int>(std::floor((y - s.from) / dx_)), -1, rows(s));
+  }
+  /// The water surface [m] at time t: the prescribed depth above `from`, else the segment's top.
+  static Real surface_at(const OpenBoundarySpec& s, Real t) {
+    return s.from + (s.depth.given() ? s.depth.at(t) : s.to - s.from);
+  }
   /// The flow direction along x: into the domain at an inflow, out of it at an outflow.
   static Real flow_sign(const OpenBoundarySpec& s) {
     const Real inward = s.side == 0 ? 1 : -1;
@@ -171,19 +175,16 @@ class OpenBoundaries {
     return s.side == 0 ? side_x_[0] - x : x - side_x_[1];
   }
   bool on_segment(const OpenBoundarySpec& s, Real y) const { return y >= s.from && y < s.to; }
-  /// Hydrostatic pressure of the depth at height y (0 above the surface).
-  static Real hydrostatic(const Tait& eos, Real g, Real surface, Real y) {
-    return std::max(Real(0), eos.rho0 * g * (surface - y));
+  /// Particle i's pressure from the surface above it (0 above it) and its density from the EOS.
+  static void set_hydrostatic(Particles<D>& p, Index i, const Tait& eos, Real g, Real surface) {
+    p.p[i] = std::max(Real(0), eos.rho0 * g * (surface - p.x[i][1]));
+    p.rho[i] = eos.density(p.p[i]);
   }
   void add_buffer(Particles<D>& p, const OpenBoundarySpec& s, const Tait& eos, Real g, Real x,
-                  Real y, Real u, Real t) {
-    const Real depth = s.depth.given() ? s.depth.at(t) : s.to - s.from;
-    const Real pr = hydrostatic(eos, g, s.from + depth, y);
-    const Real rho = eos.density(pr);
-    const Real area = dx_ * dx_;
-    p.push_back(Vec<D>(x, y), Vec<D>(flow_sign(s) * u, 0), rho, eos.rho0 * area, s.phase,
+                  Real y, Real u, Real surface) {
+    p.push_back(Vec<D>(x, y), Vec<D>(flow_sign(s) * u, 0), eos.rho0, eos.rho0 * dx_ * dx_, s.phase,
                 Kind::buffer, s.group);
-    p.p.back() = pr;
+    set_hydrostatic(p, p.size() - 1, eos, g, surface);
   }
 
   void update_inflow(Particles<D>& p, std::size_t b, const Tait& eos, Real g, Real t, Real dt) {
@@ -191,12 +192,12 @@ class OpenBoundaries {
     OpenBoundaryCounters& c = counters_[b];
     // The lattice has moved by u dt with the particles (the integrator moves a buffer particle
     // like a wall, x += dt v); a particle past the side enters, and its row gets a new one.
-    const Real u_old = s.velocity.at(t - dt);
-    c.shift += u_old * dt;
-    const Real depth = s.depth.at(t), u = s.velocity.at(t), surface = s.from + depth;
-    const Index n = p.size();
-    std::vector<Real> new_rows;
-    for (Index i = 0; i < n; ++i) {
+    c.shift += s.velocity.at(t - dt) * dt;
+    const Real surface = surface_at(s, t), u = s.velocity.at(t);
+    const int nrows = rows(s);
+    row_n_.assign(static_cast<std::size_t>(nrows) + 2, 0);  // rows -1 .. nrows: buffers below
+    new_rows_.clear();                                      // the surface that stay
+    for (Index i = 0; i < p.size(); ++i) {
       if (p.kind[i] == Kind::fluid && outside(s, p.x[i][0]) > 0 && on_segment(s, p.x[i][1])) {
         // Fluid pushed back through an inflow leaves the domain there.
         ++c.left;
@@ -206,39 +207,38 @@ class OpenBoundaries {
         continue;
       }
       if (p.kind[i] != Kind::buffer || p.group[i] != s.group) continue;
+      const Real y = p.x[i][1];
       if (outside(s, p.x[i][0]) < 0) {
         p.kind[i] = Kind::fluid;
         ++c.entered;
         c.mass_in[static_cast<std::size_t>(p.phase[i])] += p.m[i];
-        if (p.x[i][1] < surface) new_rows.push_back(p.x[i][1]);
+        if (y < surface) new_rows_.push_back(y);
+      } else if (y < surface) {
+        ++row_n_[static_cast<std::size_t>(row_of(s, y) + 1)];
       }
     }
     while (c.shift > dx_) c.shift -= dx_;
     while (c.shift <= 0) c.shift += dx_;
-    for (Real y : new_rows) add_buffer(p, s, eos, g, lattice_x(s, b, s.layers - 1), y, u, t);
+    for (const Real y : new_rows_) {
+      add_buffer(p, s, eos, g, lattice_x(s, b, s.layers - 1), y, u, surface);
+      ++row_n_[static_cast<std::size_t>(row_of(s, y) + 1)];
+    }
     // Rows above the depth empty; rows below it that are empty (the depth rose) fill.
     p.erase_if([&](Index i) {
       return p.kind[i] == Kind::buffer &&
              (p.group[i] == kLeaving || (p.group[i] == s.group && p.x[i][1] >= surface));
     });
-    std::vector<int> count(static_cast<std::size_t>(rows(s)), 0);
-    for (Index i = 0; i < p.size(); ++i)
-      if (p.kind[i] == Kind::buffer && p.group[i] == s.group) {
-        const int row = static_cast<int>(std::floor((p.x[i][1] - s.from) / dx_));
-        if (row >= 0 && row < rows(s)) ++count[static_cast<std::size_t>(row)];
-      }
-    for (int row = 0; row < rows(s); ++row)
-      if (count[static_cast<std::size_t>(row)] == 0 && row_y(s, row) < surface)
+    for (int row = 0; row < nrows && row_y(s, row) < surface; ++row)
+      if (row_n_[static_cast<std::size_t>(row + 1)] == 0)
         for (int k = 0; k < s.layers; ++k)
-          add_buffer(p, s, eos, g, lattice_x(s, b, k), row_y(s, row), u, t);
+          add_buffer(p, s, eos, g, lattice_x(s, b, k), row_y(s, row), u, surface);
     // The prescribed state for the next step: on the lattice, at u, hydrostatic.
     for (Index i = 0; i < p.size(); ++i) {
       if (p.kind[i] != Kind::buffer || p.group[i] != s.group) continue;
       const Real k = std::round((outside(s, p.x[i][0]) + c.shift) / dx_ - 1);
       p.x[i][0] = lattice_x(s, b, static_cast<int>(k));
       p.v[i] = Vec<D>(flow_sign(s) * u, 0);
-      p.p[i] = hydrostatic(eos, g, surface, p.x[i][1]);
-      p.rho[i] = eos.density(p.p[i]);
+      set_hydrostatic(p, i, eos, g, surface);
     }
   }
 
@@ -261,39 +261,32 @@ class OpenBoundaries {
                                                                   !on_segment(s, p.x[i][1])));
     });
     const bool u_given = s.velocity.given(), depth_given = s.depth.given();
-    const Real u = u_given ? s.velocity.at(t) : 0;
-    const Real surface = depth_given ? s.from + s.depth.at(t) : 0;
+    const Real u = u_given ? s.velocity.at(t) : 0, surface = surface_at(s, t);
     // Zero gradient along the flow: a buffer particle takes the mean velocity of the fluid of
     // its row (dx high) within `layers` dx inside the side; a row without fluid keeps its own.
-    const std::size_t nrows = static_cast<std::size_t>(rows(s));
-    row_v_.assign(nrows, Vec<D>::Zero());
-    row_n_.assign(nrows, 0);
-    const auto row_of = [&](Real y) { return static_cast<long>(std::floor((y - s.from) / dx_)); };
+    // Rows -1 and rows(s) collect what lies beyond the segment and are not used.
+    const std::size_t slots = static_cast<std::size_t>(rows(s)) + 2;
+    row_v_.assign(slots, Vec<D>::Zero());
+    row_n_.assign(slots, 0);
     if (!u_given)
       for (Index i = 0; i < p.size(); ++i) {
-        if (p.kind[i] != Kind::fluid) continue;
         const Real d = outside(s, p.x[i][0]);
-        const long row = row_of(p.x[i][1]);
-        if (d >= 0 || d < -reach || row < 0 || row >= static_cast<long>(nrows)) continue;
-        row_v_[static_cast<std::size_t>(row)] += p.v[i];
-        ++row_n_[static_cast<std::size_t>(row)];
+        if (p.kind[i] != Kind::fluid || d >= 0 || d < -reach) continue;
+        const std::size_t slot = static_cast<std::size_t>(row_of(s, p.x[i][1]) + 1);
+        row_v_[slot] += p.v[i];
+        ++row_n_[slot];
       }
     for (Index i = 0; i < p.size(); ++i) {
       if (p.kind[i] != Kind::buffer || p.group[i] != s.group) continue;
-      if (u_given) {
+      const std::size_t slot = static_cast<std::size_t>(row_of(s, p.x[i][1]) + 1);
+      if (u_given)
         p.v[i] = Vec<D>(flow_sign(s) * u, 0);
-      } else {
-        const long row = row_of(p.x[i][1]);
-        if (row >= 0 && row < static_cast<long>(nrows) && row_n_[static_cast<std::size_t>(row)])
-          p.v[i] =
-              row_v_[static_cast<std::size_t>(row)] / Real(row_n_[static_cast<std::size_t>(row)]);
-      }
-      if (depth_given) {
-        p.p[i] = hydrostatic(eos, g, surface, p.x[i][1]);
-        p.rho[i] = eos.density(p.p[i]);
-      } else {
+      else if (row_n_[slot] > 0)
+        p.v[i] = row_v_[slot] / Real(row_n_[slot]);
+      if (depth_given)
+        set_hydrostatic(p, i, eos, g, surface);
+      else
         p.p[i] = eos.pressure(p.rho[i]);
-      }
     }
   }
 
@@ -301,8 +294,11 @@ class OpenBoundaries {
   /// back through an inflow); no scene object has a negative group.
   static constexpr std::int32_t kLeaving = -1;
 
-  std::vector<Vec<D>> row_v_;  // scratch of update_outflow: velocity sums per row
+  // Scratch of update(), reused from step to step: per row, the velocity sum and the particle
+  // count; the heights of the inflow rows that need a new buffer particle.
+  std::vector<Vec<D>> row_v_;
   std::vector<int> row_n_;
+  std::vector<Real> new_rows_;
   std::vector<OpenBoundarySpec> specs_;
   Real side_x_[2] = {0, 0};
   Real dx_ = 0;

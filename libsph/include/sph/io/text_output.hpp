@@ -48,7 +48,8 @@ class JsonObject {
   void write(const std::string& path) const;
 
  private:
-  std::vector<std::pair<std::string, std::string>> items_;  // key, encoded value
+  JsonObject& store(const std::string& key, std::string json);  // json: valid, encoded here
+  std::vector<std::pair<std::string, std::string>> items_;      // key, encoded value
 };
 
 /// JSON string literal for `s` (quotes and escapes included).

@@ -146,15 +146,21 @@ class Particles {
   void permute(const std::vector<Index>& order) { reg_.permute(order); }
 
   /// Removes the particles for which remove(i) is true, keeping the order of the others.
+  /// remove(i) is called once per particle, in order (it may count what it removes). Nothing is
+  /// allocated: when nothing goes (most calls) there is no copy at all, and the list of kept
+  /// indices is a buffer reused from call to call.
   template <class Pred>
   Index erase_if(Pred remove) {
-    std::vector<Index> keep;
-    keep.reserve(size());
-    for (Index i = 0; i < size(); ++i)
-      if (!remove(i)) keep.push_back(i);
-    const Index removed = size() - static_cast<Index>(keep.size());
-    if (removed == 0) return 0;
-    reg_.permute(keep);  // persistent fields shrink to keep.size()
+    const Index n = size();
+    Index first = 0;
+    while (first < n && !remove(first)) ++first;
+    if (first == n) return 0;
+    keep_.resize(static_cast<std::size_t>(first));
+    std::iota(keep_.begin(), keep_.end(), Index(0));
+    for (Index i = first + 1; i < n; ++i)
+      if (!remove(i)) keep_.push_back(i);
+    const Index removed = n - static_cast<Index>(keep_.size());
+    reg_.permute(keep_);  // persistent fields shrink to keep_.size()
     resize_scratch();
     return removed;
   }
@@ -188,6 +194,7 @@ class Particles {
     }
   }
   FieldRegistry reg_;
+  std::vector<Index> keep_;  // erase_if's kept indices
   bool tau_on_ = false, vw_on_ = false, eta_on_ = false, peff_on_ = false, h_on_ = false,
        xref_on_ = false, avisc_on_ = false;
 };

@@ -54,7 +54,7 @@ class Simulation {
     if (model_.saturated_sediment())
       pore_ = PorePressureColumns<D>(opt_.domain_min[0], opt_.domain_max[0], model_.dx, model_.h);
     fill(p_, static_cast<const Model<D>&>(model_));
-    if (!open_.empty()) open_.fill(p_, model_.eos, -model_.gravity[1], t_);
+    open_.fill(p_, model_.eos, -model_.gravity[1], t_);
     control_ = opt_.step;
     implicit_control_ = opt_.implicit;
     split_ = opt_.implicit_excess;
@@ -103,7 +103,7 @@ class Simulation {
     t_ += dt;
     dt_ = dt;
     ++steps_;
-    if (!open_.empty()) open_.update(p_, model_.eos, -model_.gravity[1], t_, dt);
+    open_.update(p_, model_.eos, -model_.gravity[1], t_, dt);
   }
 
   /// Pressure from the EOS, wall state, [apparent viscosity], [viscous stress], then continuity
