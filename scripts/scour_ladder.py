@@ -3,7 +3,8 @@
 
   scripts/scour_ladder.py RUN_COARSE RUN_MEDIUM RUN_FINE [RUN_FINER ...] [--out DIR]
 
-Each RUN is a bridge_scour folder (summary.json) at a spacing half the previous one's. For each of
+Each RUN is a bridge_scour folder (summary.json) at a spacing half the previous one's; a run still
+going (checkpointed, no summary.json yet) counts up to the time it has reached. For each of
 the paper's reporting times (1.8, 5, 10, 15, 20 s) and each scour measure under the deck (the
 paper's, x = 0 ... L: the 1 s mean of the maximum and the deepest point of the 1 s time-averaged
 bed) it gives the values at every level, the observed order p from the three finest levels that
@@ -41,6 +42,33 @@ def gci(f3, f2, f1, r=2.0):
     return p, f1 + e21 / (r ** p - 1.0), FS * abs(e21) / (r ** p - 1.0), "monotone"
 
 
+def load_level(run):
+    """A run's summary.json; for a run still going (checkpointed, no summary yet), the 1 s means
+    of its scour_history.csv up to the time it reached, as bridge_scour computes them (the mean
+    of the samples in [t - 1 s, t]), with the spacing, particles and cost from run.json."""
+    path = os.path.join(run, "summary.json")
+    if os.path.exists(path):
+        return json.load(open(path))
+    hist, meta = os.path.join(run, "scour_history.csv"), os.path.join(run, "run.json")
+    if not (os.path.exists(hist) and os.path.exists(meta)):
+        sys.exit(f"scour_ladder: {run}: neither summary.json nor scour_history.csv and run.json "
+                 "(a bridge_scour run folder?)")
+    rows = list(csv.DictReader(open(hist)))
+    cfg = json.load(open(meta))
+    reached = float(rows[-1]["time_s"]) if rows else 0.0
+    s = {"dx_m": cfg["config"]["discretisation"]["dx"], "particles": cfg.get("particles", "?"),
+         "reached_s": reached}
+    for key, col in (("mean_scour_under_deck_m_before_time_s", "max_scour_under_deck_m"),
+                     ("mean_scour_depth_m_before_time_s", "max_scour_m")):
+        s[key] = {}
+        for t in PAPER_CM:
+            if reached < float(t) - 1e-9:
+                continue
+            v = [float(r[col]) for r in rows if float(t) - 1.0 - 1e-9 <= float(r["time_s"]) <= float(t) + 1e-9]
+            s[key][t] = sum(v) / len(v)
+    return s
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("runs", nargs="+", help="bridge_scour run folders, coarse to fine")
@@ -48,17 +76,12 @@ def main():
     args = ap.parse_args()
     if len(args.runs) < 3:
         sys.exit("scour_ladder: need at least 3 runs, coarse to fine")
-    levels = []
-    for run in args.runs:
-        path = os.path.join(run, "summary.json")
-        if not os.path.exists(path):
-            sys.exit(f"scour_ladder: {path}: no such file (a completed bridge_scour run?)")
-        s = json.load(open(path))
-        levels.append((s.get("dx_m"), s))
+    levels = [(s.get("dx_m"), s) for s in map(load_level, args.runs)]
     for (a, _), (b, _) in zip(levels, levels[1:]):
         if not (a and b and abs(a / b - 2.0) < 0.01):
             sys.exit(f"scour_ladder: spacings must halve level to level (got {a} then {b} m)")
     out = args.out or args.runs[-1]
+    os.makedirs(out, exist_ok=True)
     head = ["measure", "time_s", "paper_cm"] + [f"dx_{100 * d:g}cm" for d, _ in levels] + [
         "order_p", "richardson_cm", "gci_band_cm", "note"]
     rows, md = [], []
@@ -86,6 +109,10 @@ def main():
     md.append("")
     md.append(f"Cost, wall s per simulated s (coarse to fine): {cost}; particles: "
               + " / ".join(str(s.get("particles", "?")) for _, s in levels))
+    for (d, s), run in zip(levels, args.runs):
+        if "reached_s" in s:
+            md.append(f"(dx = {100 * d:g} cm: {run} still running, at t = {s['reached_s']:g} s; its 1 s "
+                      "means from scour_history.csv, its deepest point of the mean bed not yet written)")
     with open(os.path.join(out, "scour_ladder.csv"), "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(head)

@@ -55,3 +55,7 @@ add_test(NAME "cli: bridge_scour --resume continues every output byte for byte"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_bridge_resume.sh $<TARGET_FILE:bridge_scour> ${CMAKE_CURRENT_BINARY_DIR}/bridge_resume)
 set_tests_properties("cli: bridge_scour --resume continues every output byte for byte"
   PROPERTIES LABELS cli ENVIRONMENT OMP_NUM_THREADS=1 TIMEOUT 180)
+add_test(NAME "cli: scour_ladder.py: order and Richardson value of a known ladder, oscillation banded, a running level counted"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_scour_ladder.sh ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scour_ladder)
+set_tests_properties("cli: scour_ladder.py: order and Richardson value of a known ladder, oscillation banded, a running level counted"
+  PROPERTIES LABELS cli TIMEOUT 60)

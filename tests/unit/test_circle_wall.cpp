@@ -116,8 +116,10 @@ TEST_CASE("a circle wall cuts radius + dx/2 out of the blocks it overlaps, nothi
   CHECK(cfg.resolved_json.find("\"radius\": 0.1") != std::string::npos);
 }
 
-TEST_CASE("circle walls: radius > 0, the disc inside the domain, centre and radius required",
-          "[circle][config]") {
+TEST_CASE(
+    "circle walls: radius > 0, the disc inside the domain, centre and radius required, no stray "
+    "keys",
+    "[circle][config]") {
   SECTION("radius <= 0") {
     const auto e = error_of(pipe_scene("center = [1.0, 0.2]\nradius = 0.0\n"));
     CHECK(e.file() == "scene.toml");
@@ -144,6 +146,16 @@ TEST_CASE("circle walls: radius > 0, the disc inside the domain, centre and radi
         error_of(sph::test::kMinimal + "[[walls]]\nshape = \"rectangle\"\nmax = [2.0, 0.0]\n");
     CHECK(e.key() == "walls[0].min");
     require_contains(e.what(), {"required key 'min' is missing"});
+  }
+  SECTION("a key of the other shape is refused, not ignored") {
+    const auto e = error_of(pipe_scene("center = [1.0, 0.2]\nradius = 0.1\nmin = [0.9, 0.1]\n"));
+    CHECK(e.key() == "walls[0].min");
+    require_contains(e.what(), {"walls[0].min is not a key of a circle wall", "center and radius"});
+    const auto r = error_of(sph::test::kMinimal +
+                            "[[walls]]\nshape = \"rectangle\"\nmin = [0.0, -0.1]\n"
+                            "max = [2.0, 0.0]\nradius = 0.1\n");
+    CHECK(r.key() == "walls[0].radius");
+    require_contains(r.what(), {"walls[0].radius is not a key of a rectangle wall"});
   }
   SECTION("a rectangle overlapping a block is still refused") {
     const auto e =

@@ -271,6 +271,21 @@ void read_walls(const Context& ctx, toml::table& root, SceneConfig& cfg) {
     read_keys(t, "walls", &w, cfg);
     // The resolved configuration keeps the keys of the shape only (its defaults written back).
     const bool circle = w.shape == WallShape::circle;
+    // A key of the other shape would be ignored: say so instead of building a different wall.
+    const char* stray = circle ? (has_min   ? "min"
+                                  : has_max ? "max"
+                                            : nullptr)
+                               : (has_center   ? "center"
+                                  : has_radius ? "radius"
+                                               : nullptr);
+    if (stray)
+      t.fail(stray, fmt::format("{}.{} is not a key of a {} wall: {}", path, stray,
+                                circle                            ? "circle"
+                                : w.shape == WallShape::rectangle ? "rectangle"
+                                                                  : "tank",
+                                circle ? "a circle has center and radius"
+                                       : "a tank or rectangle has min and max (center and "
+                                         "radius belong to shape = \"circle\")"));
     entry.erase(circle ? "min" : "center");
     entry.erase(circle ? "max" : "radius");
     if (circle) {
