@@ -1,7 +1,8 @@
 // Circular walls ([[walls]] shape = "circle", a pipe): the rings of wall particles (count against
 // the annulus area, the outer ring at radius - dx/2, spacing dx along each ring, radial normals),
 // the hole they cut into fluid blocks (no fluid within radius + dx/2, the rest of the lattice
-// intact) and the scene-file errors (radius, the disc outside the domain, missing keys).
+// intact) and the scene-file errors (radius, the disc outside the domain, missing keys, keys of
+// another shape, a disc overlapping another wall).
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <sph/scene/builder.hpp>
@@ -156,6 +157,20 @@ TEST_CASE(
                             "max = [2.0, 0.0]\nradius = 0.1\n");
     CHECK(r.key() == "walls[0].radius");
     require_contains(r.what(), {"walls[0].radius is not a key of a rectangle wall"});
+  }
+  SECTION("a circle overlapping another wall is refused; touching is allowed") {
+    const std::string lid =
+        "[[walls]]\nshape = \"rectangle\"\nmin = [0.0, 0.5]\nmax = [2.0, 0.6]\n";
+    const auto e = error_of(pipe_scene("center = [1.0, 0.42]\nradius = 0.1\n") + lid);
+    CHECK(e.key() == "walls[0].radius");
+    require_contains(e.what(),
+                     {"the circle walls[0]", "overlaps walls[1] (rectangle", "by 0.02 m"});
+    CHECK_NOTHROW(parse(pipe_scene("center = [1.0, 0.4]\nradius = 0.1\n") + lid));
+    const auto two =
+        error_of(pipe_scene("center = [1.0, 0.2]\nradius = 0.1\n") +
+                 "[[walls]]\nshape = \"circle\"\ncenter = [1.15, 0.2]\nradius = 0.1\n");
+    require_contains(two.what(),
+                     {"overlaps walls[1] (circle center = [1.15, 0.2], radius = 0.1", "by 0.05 m"});
   }
   SECTION("a rectangle overlapping a block is still refused") {
     const auto e =

@@ -400,6 +400,45 @@ void check_block_wall_overlaps(const Context& ctx, toml::table& root, const Scen
   }
 }
 
+/// A circle wall's rings fill the disc of its radius: no other wall's particles may lie in it.
+void check_circle_wall_overlaps(const Context& ctx, toml::table& root, const SceneConfig& cfg) {
+  if (cfg.walls.empty()) return;
+  const toml::array& walls = *root.get("walls")->as_array();
+  for (std::size_t c = 0; c < cfg.walls.size(); ++c) {
+    const WallConfig& circ = cfg.walls[c];
+    if (circ.shape != WallShape::circle) continue;
+    for (std::size_t w = 0; w < cfg.walls.size(); ++w) {
+      if (w == c) continue;
+      const WallConfig& other = cfg.walls[w];
+      std::vector<std::pair<std::string, Box>> parts;
+      Real reach = circ.radius;  // distance below which the other wall's particles are inside
+      if (other.shape == WallShape::circle) {
+        if (w < c) continue;  // each pair once
+        parts.push_back({"circle", {other.center, other.center}});
+        reach += other.radius;
+      } else if (other.shape == WallShape::rectangle) {
+        parts.push_back({"rectangle", {other.min, other.max}});
+      } else {
+        parts = tank_bands(other, tank_thickness(other, cfg, nullptr), cfg.domain.periodic_x);
+      }
+      for (const auto& [what, region] : parts) {
+        const Vec2 nearest = circ.center.cwiseMax(region.lo).cwiseMin(region.hi);
+        const Real gap = (circ.center - nearest).norm() - reach;
+        if (gap >= -kTol) continue;
+        ctx.fail(walls.get(c), fmt::format("walls[{}].radius", c),
+                 fmt::format("the circle walls[{}] (center = {} m, radius = {} m) overlaps "
+                             "walls[{}] ({} {} m) by {:.3g} m; wall particles must not overlap: "
+                             "move the circle or shrink its radius",
+                             c, vec(circ.center), num(circ.radius), w, what,
+                             what == "circle" ? fmt::format("center = {}, radius = {}",
+                                                            vec(other.center), num(other.radius))
+                                              : box(region),
+                             -gap));
+      }
+    }
+  }
+}
+
 SceneConfig build(toml::table& root, const std::string& source,
                   const std::vector<std::string>& overrides,
                   const std::vector<SceneTemplate>& templates) {
@@ -429,6 +468,7 @@ SceneConfig build(toml::table& root, const std::string& source,
   read_table(ctx, root, cfg, "diagnostics", &cfg.diagnostics);
   read_table(ctx, root, cfg, "neighbors", &cfg.neighbors);
   check_block_wall_overlaps(ctx, root, cfg);
+  check_circle_wall_overlaps(ctx, root, cfg);
 
   cfg.resolved_json = config_json_text(root, &cfg.phases) + "\n";
   toml::table physics = root;

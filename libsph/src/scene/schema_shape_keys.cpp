@@ -55,7 +55,7 @@ std::vector<KeySpec> shape_keys() {
        .def = Vec2(0, 0),
        .meaning = "tank: inner (fluid-side) lower-left corner; rectangle: lower-left corner",
        .doc_default = "— (tank, rectangle)",
-       .doc_allowed = "finite; not read for a circle",
+       .doc_allowed = "finite; an error on a circle",
        .store = to(&WallConfig::min)},
       {.table = "walls",
        .name = "max",
