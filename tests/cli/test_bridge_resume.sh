@@ -19,7 +19,22 @@ files=$(cd "$work/straight" && ls *.csv *.h5 *.xdmf)
 for f in $files; do
   cmp -s "$work/straight/$f" "$work/resumed/$f" || { echo "FAIL $f differs"; fail=1; }
 done
-diff <(grep -v '"wall_time\|"command_line' "$work/straight/summary.json") \
-  <(grep -v '"wall_time\|"command_line' "$work/resumed/summary.json") || { echo "FAIL summary.json differs"; fail=1; }
+diff <(grep -v '"wall_time\|"command_line\|"resumed_from_time_s' "$work/straight/summary.json") \
+  <(grep -v '"wall_time\|"command_line\|"resumed_from_time_s' "$work/resumed/summary.json") || { echo "FAIL summary.json differs"; fail=1; }
+# The cost per simulated second counts the simulated time of this invocation only: the resumed
+# run says where it started (the checkpoint's t, as printed on resuming), the straight one 0.
+t_resume=$(sed -n 's/.*resumed from .*(step 150, t = \([0-9.e+-]*\) s).*/\1/p' "$work/resumed.log")
+/usr/bin/python3 - "$work" "$t_resume" <<'PY' || fail=1
+import json, sys
+work, t = sys.argv[1], float(sys.argv[2])
+a = json.load(open(f"{work}/straight/summary.json"))
+b = json.load(open(f"{work}/resumed/summary.json"))
+ok = a["resumed_from_time_s"] == 0.0 and abs(b["resumed_from_time_s"] - t) <= 1e-8 * max(1.0, t)
+ok = ok and abs(b["wall_time_per_simulated_second_s"] * (b["end_time_s"] - t) - b["wall_time_s"]) <= 1e-6 * b["wall_time_s"]
+if not ok:
+    print(f"FAIL resumed_from_time_s / cost: straight {a['resumed_from_time_s']}, resumed "
+          f"{b['resumed_from_time_s']} (log: {t}), {b['wall_time_per_simulated_second_s']} s/s")
+    sys.exit(1)
+PY
 echo "ok bridge_scour stopped at step 150 and resumed: $(echo $files | wc -w) output files byte-identical"
 exit $fail

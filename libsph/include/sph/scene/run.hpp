@@ -53,8 +53,10 @@ SceneEstimate estimate_scene(const SceneConfig& cfg);
 struct RunSummary {
   long steps = 0;
   long particles = 0;
+  double start_time =
+      0;                 ///< [s] simulated time this call started from (a resume: the checkpoint's)
   double end_time = 0;   ///< [s]
-  double wall_time = 0;  ///< [s]
+  double wall_time = 0;  ///< [s] of this call (a resumed run: since the resume)
   int snapshots = 0;
   int threads = 1;
   double particle_steps_per_second = 0;  ///< particles x force evaluations (2 per step) / s
