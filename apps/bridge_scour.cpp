@@ -292,7 +292,8 @@ int run(const sph::SceneConfig& cfg, const Options& opt, const K& kernel) {
     return sph::exit_code::stopped;
   }
   const double wall = std::chrono::duration<double>(clock::now() - t_wall0).count();
-  const Real simulated = sim.time() - run.start_time;  // by this call (a resumed run: since then)
+  // Cost of this call: a resumed run counts the simulated time since the resume.
+  const Real per_sim_s = wall / std::max(sim.time() - Real(run.start_time), Real(1e-12));
 
   // profiles.csv: bed surface and scour depth at each reporting time.
   {
@@ -383,7 +384,7 @@ int run(const sph::SceneConfig& cfg, const Options& opt, const K& kernel) {
       .set("steps", sim.steps())
       .set("wall_time_s", wall)
       .set("threads", omp_get_max_threads())
-      .set("wall_time_per_simulated_second_s", wall / std::max(simulated, Real(1e-12)))
+      .set("wall_time_per_simulated_second_s", per_sim_s)
       .set("resumed_from_time_s", run.resumed_from >= 0 ? run.start_time : 0.0)
       .set("opening_height_m", b.opening_height)
       .set("sediment_density_kg_per_m3", cfg.phases[sand].rho0)
@@ -455,7 +456,7 @@ int run(const sph::SceneConfig& cfg, const Options& opt, const K& kernel) {
       n0, dx, sim.steps(), sim.time(), sph::format_duration(wall),
       run.resumed_from >= 0 ? fmt::format(" since the resume at t = {:.3g} s", run.start_time)
                             : std::string(),
-      wall / std::max(simulated, Real(1e-12)));
+      per_sim_s);
   fmt::print(
       "  scour depth [cm] under the deck (x = {:g} ... {:g} m, the paper's measure) and in the "
       "window ({:g} ... {:g} m); means over the {:g} s before t\n",

@@ -54,8 +54,9 @@ def load_level(run):
         sys.exit(f"scour_ladder: {run}: neither summary.json nor scour_history.csv and run.json "
                  "(a bridge_scour run folder?)")
     rows = list(csv.DictReader(open(hist)))
+    times = [float(r["time_s"]) for r in rows]
     cfg = json.load(open(meta))
-    reached = float(rows[-1]["time_s"]) if rows else 0.0
+    reached = times[-1] if times else 0.0
     s = {"dx_m": cfg["config"]["discretisation"]["dx"], "particles": cfg.get("particles", "?"),
          "reached_s": reached}
     for key, col in (("mean_scour_under_deck_m_before_time_s", "max_scour_under_deck_m"),
@@ -64,7 +65,7 @@ def load_level(run):
         for t in PAPER_CM:
             if reached < float(t) - 1e-9:
                 continue
-            v = [float(r[col]) for r in rows if float(t) - 1.0 - 1e-9 <= float(r["time_s"]) <= float(t) + 1e-9]
+            v = [float(r[col]) for r, tr in zip(rows, times) if float(t) - 1.0 - 1e-9 <= tr <= float(t) + 1e-9]
             s[key][t] = sum(v) / len(v)
     return s
 
@@ -105,7 +106,8 @@ def main():
             md.append(f"| {t} | {paper} | " + " | ".join(c or "-" for c in cells) +
                       f" | {'-' if p is None else f'{p:.2f}'} | {'-' if rich is None else f'{rich:.2f}'}"
                       f" | {fin} |")
-    cost = " / ".join(f"{s.get('wall_time_per_simulated_second_s', float('nan')):.0f}" for _, s in levels)
+    cost = " / ".join(f"{s['wall_time_per_simulated_second_s']:.0f}" if "wall_time_per_simulated_second_s" in s
+                      else "-" for _, s in levels)
     md.append("")
     md.append(f"Cost, wall s per simulated s (coarse to fine): {cost}; particles: "
               + " / ".join(str(s.get("particles", "?")) for _, s in levels))

@@ -7,6 +7,7 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
@@ -272,20 +273,16 @@ void read_walls(const Context& ctx, toml::table& root, SceneConfig& cfg) {
     // The resolved configuration keeps the keys of the shape only (its defaults written back).
     const bool circle = w.shape == WallShape::circle;
     // A key of the other shape would be ignored: say so instead of building a different wall.
-    const char* stray = circle ? (has_min   ? "min"
-                                  : has_max ? "max"
-                                            : nullptr)
-                               : (has_center   ? "center"
-                                  : has_radius ? "radius"
-                                               : nullptr);
-    if (stray)
-      t.fail(stray, fmt::format("{}.{} is not a key of a {} wall: {}", path, stray,
-                                circle                            ? "circle"
-                                : w.shape == WallShape::rectangle ? "rectangle"
-                                                                  : "tank",
-                                circle ? "a circle has center and radius"
-                                       : "a tank or rectangle has min and max (center and "
-                                         "radius belong to shape = \"circle\")"));
+    const std::array<std::pair<const char*, bool>, 2> other_keys =
+        circle ? std::array{std::pair{"min", has_min}, std::pair{"max", has_max}}
+               : std::array{std::pair{"center", has_center}, std::pair{"radius", has_radius}};
+    for (const auto& [key, given] : other_keys)
+      if (given)
+        t.fail(key,
+               fmt::format("{}.{} is not a key of a {} wall: {}", path, key, to_string(w.shape),
+                           circle ? "a circle has center and radius"
+                                  : "a tank or rectangle has min and max (center and "
+                                    "radius belong to shape = \"circle\")"));
     entry.erase(circle ? "min" : "center");
     entry.erase(circle ? "max" : "radius");
     if (circle) {
@@ -402,8 +399,6 @@ void check_block_wall_overlaps(const Context& ctx, toml::table& root, const Scen
 
 /// A circle wall's rings fill the disc of its radius: no other wall's particles may lie in it.
 void check_circle_wall_overlaps(const Context& ctx, toml::table& root, const SceneConfig& cfg) {
-  if (cfg.walls.empty()) return;
-  const toml::array& walls = *root.get("walls")->as_array();
   for (std::size_t c = 0; c < cfg.walls.size(); ++c) {
     const WallConfig& circ = cfg.walls[c];
     if (circ.shape != WallShape::circle) continue;
@@ -425,7 +420,7 @@ void check_circle_wall_overlaps(const Context& ctx, toml::table& root, const Sce
         const Vec2 nearest = circ.center.cwiseMax(region.lo).cwiseMin(region.hi);
         const Real gap = (circ.center - nearest).norm() - reach;
         if (gap >= -kTol) continue;
-        ctx.fail(walls.get(c), fmt::format("walls[{}].radius", c),
+        ctx.fail(root.get("walls")->as_array()->get(c), fmt::format("walls[{}].radius", c),
                  fmt::format("the circle walls[{}] (center = {} m, radius = {} m) overlaps "
                              "walls[{}] ({} {} m) by {:.3g} m; wall particles must not overlap: "
                              "move the circle or shrink its radius",

@@ -98,7 +98,6 @@ RunSummary drive(Sim& sim, const SceneConfig& cfg, const DriveOptions& opt,
     for (const auto& o : observers)
       if (o.output) o.output(sim, folder->snapshots() - 1);
   };
-  s.start_time = sim.time();
   if (opt.resume) {
     const auto d = newest_valid_checkpoint(ck_dir, opt.program);
     restore_simulation(d, sim);
@@ -109,7 +108,6 @@ RunSummary drive(Sim& sim, const SceneConfig& cfg, const DriveOptions& opt,
     folder = std::make_unique<RunFolder>(cfg, opt.output_dir, opt.command_line, p.size(), &st);
     folder->reindex_snapshots(p);
     s.resumed_from = sim.steps();
-    s.start_time = sim.time();
     std::printf("%s: resumed from %s (step %ld, t = %.9g s)\n", opt.program.c_str(),
                 d.source.c_str(), sim.steps(), static_cast<double>(sim.time()));
   } else {
@@ -118,6 +116,7 @@ RunSummary drive(Sim& sim, const SceneConfig& cfg, const DriveOptions& opt,
     for (const auto& o : observers)
       if (o.sample) o.sample(sim);
   }
+  s.start_time = sim.time();  // the checkpoint's time after a resume
   const auto write_checkpoint = [&] {
     io::CheckpointData d;
     save_simulation(d, sim);

@@ -53,8 +53,8 @@ SceneEstimate estimate_scene(const SceneConfig& cfg);
 struct RunSummary {
   long steps = 0;
   long particles = 0;
-  double start_time =
-      0;                 ///< [s] simulated time this call started from (a resume: the checkpoint's)
+  /// [s] simulated time this call started from (a resumed run: the checkpoint's)
+  double start_time = 0;
   double end_time = 0;   ///< [s]
   double wall_time = 0;  ///< [s] of this call (a resumed run: since the resume)
   int snapshots = 0;
