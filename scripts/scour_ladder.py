@@ -45,7 +45,7 @@ def gci(f3, f2, f1, r=2.0):
 def load_level(run):
     """A run's summary.json; for a run still going (checkpointed, no summary yet), the 1 s means
     of its scour_history.csv up to the time it reached, as bridge_scour computes them (the mean
-    of the samples in [t - 1 s, t]), with the spacing, particles and cost from run.json."""
+    of the finite samples in [t - 1 s, t]), with the spacing, particles and cost from run.json."""
     path = os.path.join(run, "summary.json")
     if os.path.exists(path):
         return json.load(open(path))
@@ -66,7 +66,9 @@ def load_level(run):
             if reached < float(t) - 1e-9:
                 continue
             v = [float(r[col]) for r, tr in zip(rows, times) if float(t) - 1.0 - 1e-9 <= tr <= float(t) + 1e-9]
-            s[key][t] = sum(v) / len(v)
+            v = [x for x in v if math.isfinite(x)]  # as bridge_scour's mean_before
+            if v:
+                s[key][t] = sum(v) / len(v)
     return s
 
 
