@@ -6,9 +6,11 @@
 // pressure and apparent viscosity), stress (strain-rate operator only), continuity+momentum (one
 // fused pass), integrate. Timed over --sim-time seconds of flow (0.1 s) or exactly --steps steps.
 //   sph_bench [--dp DX] [--threads N] [--sim-time T | --steps S] [--sediment] [--h-over-dx R]
-//             [--kernel NAME] [--cells-per-support K] [--sort-interval S] [--json]
+//             [--kernel NAME] [--cells-per-support K] [--sort-interval S] [--integrator NAME]
+//             [--json]
 // particle_steps_per_second counts particles x force evaluations per second: the symplectic
-// scheme evaluates the rates twice per step, and each evaluation counts (docs/performance.md).
+// scheme evaluates the rates twice per step, the leapfrog once, and each evaluation counts
+// (docs/performance.md).
 #include <fmt/core.h>
 #include <omp.h>
 #include <sys/resource.h>
@@ -23,7 +25,7 @@ namespace {
 
 std::string scene_text(double dp, double h_over_dx, const std::string& kernel, bool sediment,
                        int cells_per_support, int sort_interval, double cap,
-                       const std::string& viscous) {
+                       const std::string& viscous, const std::string& integrator) {
   // The sand bed: the bridge-scour sand (docs/bridge.md) with a lower viscosity cap, so that the
   // acoustic limit, not the viscous one, sets the step as in the water case.
   const std::string bed = R"(
@@ -60,6 +62,7 @@ dx = {}
 h_over_dx = {}
 kernel = "{}"
 [numerics]
+integrator = "{}"
 density_diffusion = "fourtakas"
 delta = 0.1
 viscous_integration = "{}"
@@ -80,8 +83,8 @@ min = [0.0, 0.0]
 max = [4.0, 3.0]
 open_top = true
 )",
-                     -margin, -margin, 4 + margin, 3 + margin, dp, h_over_dx, kernel, viscous,
-                     cells_per_support, sort_interval, y0, y0 + 2.0) +
+                     -margin, -margin, 4 + margin, 3 + margin, dp, h_over_dx, kernel, integrator,
+                     viscous, cells_per_support, sort_interval, y0, y0 + 2.0) +
          (sediment ? bed_text : "");
 }
 
@@ -95,6 +98,7 @@ int main(int argc, char** argv) {
   bool sediment = false;
   double cap = 200.0;
   std::string viscous = "explicit";
+  std::string integrator = "symplectic";
   std::string kernel = "wendland_c2";
   bool json = false;
   app.add_option("--dp", dp, "particle spacing [m]")->check(CLI::Range(1e-4, 0.1));
@@ -109,6 +113,9 @@ int main(int argc, char** argv) {
   app.add_option("--viscous-integration", viscous,
                  "[numerics] viscous_integration: explicit | implicit | implicit_excess")
       ->check(CLI::IsMember({"explicit", "implicit", "implicit_excess"}));
+  app.add_option("--integrator", integrator,
+                 "[numerics] integrator: symplectic (2 force evaluations per step) | leapfrog (1)")
+      ->check(CLI::IsMember({"symplectic", "leapfrog"}));
   app.add_option("--warmup", warmup, "untimed steps first")->check(CLI::Range(0, 10000));
   app.add_option("--h-over-dx", h_over_dx, "h / dp")->check(CLI::Range(0.9, 3.0));
   app.add_option("--kernel", kernel, "wendland_c2 | cubic_spline");
@@ -122,9 +129,10 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   if (threads > 0) omp_set_num_threads(threads);
 
-  const auto cfg = sph::parse_scene_config(
-      scene_text(dp, h_over_dx, kernel, sediment, cells_per_support, sort_interval, cap, viscous),
-      "sph_bench scene");
+  const auto cfg =
+      sph::parse_scene_config(scene_text(dp, h_over_dx, kernel, sediment, cells_per_support,
+                                         sort_interval, cap, viscous, integrator),
+                              "sph_bench scene");
   return sph::with_kernel<2>(cfg.discretisation.kernel, cfg.h(), [&](const auto& W) {
     using K = std::decay_t<decltype(W)>;
     sph::Simulation<2, K> sim(cfg, W);
@@ -145,7 +153,8 @@ int main(int argc, char** argv) {
         static_cast<double>(sim.viscous_totals().iterations - cg0) / std::max(steps, 1);
     const long n = sim.particles().size();
     const long pairs = sim.count_pairs();  // ordered pairs i != j within the support
-    const double evals = 2.0 * steps;      // force evaluations
+    const int evals_per_step = integrator == "leapfrog" ? 1 : 2;
+    const double evals = static_cast<double>(evals_per_step) * steps;  // force evaluations
     const double pss = n * evals / wall;
     const double ips = static_cast<double>(pairs) * evals / wall;
     const double per = 1e3 / steps;  // ms per step
@@ -160,7 +169,9 @@ int main(int argc, char** argv) {
       o.set("kernel", kernel).set("threads", omp_get_max_threads());
       o.set("cells_per_support", cells_per_support).set("sort_interval", sort_interval);
       o.set("particles", n).set("steps", static_cast<long>(steps));
-      o.set("force_evaluations_per_step", 2).set("simulated_time_s", sim.time() - t_sim0);
+      o.set("integrator", integrator)
+          .set("force_evaluations_per_step", evals_per_step)
+          .set("simulated_time_s", sim.time() - t_sim0);
       o.set("wall_time_s", wall).set("particle_steps_per_second", pss);
       o.set("pair_interactions_per_second", ips);
       o.set("interactions_per_particle", static_cast<double>(pairs) / n);
@@ -184,8 +195,9 @@ int main(int argc, char** argv) {
           sediment ? " over a sand bed" : "", dp, h_over_dx, kernel, omp_get_max_threads(),
           cells_per_support, sort_interval);
       fmt::print("  particles               {}\n", n);
-      fmt::print("  steps                   {} (2 force evaluations each), {:.4f} s simulated\n",
-                 steps, sim.time() - t_sim0);
+      fmt::print(
+          "  steps                   {} ({}, {} force evaluations each), {:.4f} s simulated\n",
+          steps, integrator, evals_per_step, sim.time() - t_sim0);
       fmt::print("  wall time               {:.3f} s\n", wall);
       fmt::print("  particle-steps/s        {:.3e}  (particles x force evaluations / s)\n", pss);
       fmt::print("  pair interactions/s     {:.3e}  ({:.1f} neighbours per particle)\n", ips,

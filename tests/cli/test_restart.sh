@@ -3,7 +3,8 @@
 # final checkpoint (byte for byte), the same timeseries.csv, the same snapshots and XDMF index,
 # for a water dam break (also with [neighbors] re-sorting every 7 steps on 5x5 cells), a saturated
 # sand bed (also with the implicit viscous solve) and Zech's dam break with evolving h and a gate
-# removed after the restart. Both stop with exit code 5 (--max-steps).
+# removed after the restart; the water dam break and Zech's with the leapfrog integrator.
+# Both stop with exit code 5 (--max-steps).
 source "$(dirname "$0")/sph_run_test.sh"
 
 case_() {  # name, N, M, scene, --set ...
@@ -45,6 +46,13 @@ case_ sort_interval 61 120 dam_break.toml --set discretisation.dx=0.02 \
   --set time.output_interval=0.005 --set neighbors.sort_interval=7 --set neighbors.cells_per_support=2
 case_ gate_evolving_h 10 60 zech_dambreak.toml --set discretisation.dx=0.02 \
   --set time.start=-0.004 --set discretisation.evolving_h=true --set time.output_interval=0.004
+# The leapfrog carries its rates and half-kicked state from step to step: the checkpoint holds
+# them, so the resumed run does not evaluate again (water, and Zech's dam break with its gate removed after the restart).
+case_ leapfrog_water 60 120 dam_break.toml --set discretisation.dx=0.02 \
+  --set time.output_interval=0.005 --set numerics.integrator='"leapfrog"'
+case_ leapfrog_gate 10 60 zech_dambreak.toml --set discretisation.dx=0.02 \
+  --set time.start=-0.004 --set discretisation.evolving_h=true --set time.output_interval=0.004 \
+  --set numerics.integrator='"leapfrog"'
 
 # A stopped run resumed to its end completes: exit 0, run.json completed = true, a final
 # checkpoint and a final snapshot at the end time.

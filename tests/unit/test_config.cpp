@@ -448,7 +448,7 @@ TEST_CASE("method names must be one of the allowed names", "[config]") {
   }
   SECTION("others") {
     const std::vector<std::pair<std::string, std::string>> cases = {
-        {"integrator = \"euler\"", "\"symplectic\""},
+        {"integrator = \"euler\"", "\"symplectic\", \"leapfrog\""},
         {"time_step = \"variable\"", "\"adaptive\", \"fixed\""},
         {"viscosity_operator = \"laplacian\"", "\"morris\", \"strain_rate\""},
         {"boundary = \"mirror\"", "\"adami\", \"dynamic\""},
@@ -465,6 +465,15 @@ TEST_CASE("method names must be one of the allowed names", "[config]") {
         error_of(kMinimal + "[[walls]]\nshape = \"ellipse\"\nmin = [0.5, 0.1]\nmax = [1, 1]\n");
     CHECK(s.key() == "walls[0].shape");
     require_contains(s.what(), {"\"tank\", \"rectangle\", \"circle\""});
+  }
+  SECTION("the leapfrog needs explicit viscous integration") {
+    const ConfigError e = error_of(
+        with("[time]",
+             "[numerics]\nintegrator = \"leapfrog\"\nviscous_integration = \"implicit\"\n[time]"));
+    CHECK(e.key() == "numerics.integrator");
+    require_contains(e.what(), {"numerics.integrator = \"leapfrog\" needs "
+                                "numerics.viscous_integration = \"explicit\"",
+                                "got \"implicit\""});
   }
   SECTION("a block's phase must exist") {
     const ConfigError e = error_of(with("phase = \"water\"", "phase = \"oil\""));

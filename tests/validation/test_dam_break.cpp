@@ -9,6 +9,8 @@
 #include <sph/kernels/kernels.hpp>
 #include <sph/scene/simulation.hpp>
 #include <sstream>
+#include <string>
+#include <vector>
 
 using namespace sph;
 
@@ -42,29 +44,75 @@ Curve read_curve(const std::string& file) {
 
 }  // namespace
 
+namespace {
+
+/// The surge front at T = 0.5, 0.75, ..., 2.5 with the given overrides of configs/dam_break.toml
+/// (dx = a/25, cubic spline), printed against the references: Z = x_front / a of the binned
+/// detector (bins of 2 dx, as the references are read) and of the exact particle chain (no bins,
+/// for comparing two runs).
+struct Fronts {
+  std::vector<Real> binned, exact;
+};
+Fronts surge_fronts(const std::vector<std::string>& overrides, const Curve& mm, const Curve& ko) {
+  std::vector<std::string> o = {"discretisation.dx=0.01", "time.end=0.3"};
+  o.insert(o.end(), overrides.begin(), overrides.end());
+  const auto cfg = load_scene_config(std::string(SPH_SOURCE_DIR) + "/configs/dam_break.toml", o);
+  const Real a = cfg.blocks[0].max[0] - cfg.blocks[0].min[0];
+  const Real scale = std::sqrt(2 * 9.81 / a);
+  Simulation<2, CubicSpline<2>> sim(cfg, CubicSpline<2>(cfg.h()));
+  Fronts Z;
+  for (Real T = 0.5; T <= 2.5 + 1e-9; T += 0.25) {
+    const Real t = T / scale;
+    while (sim.time() < t) sim.step(t);
+    const Real dx = cfg.discretisation.dx;
+    Z.binned.push_back(front_position(sim.particles(), 0.0, 2 * dx) / a);
+    Z.exact.push_back(leading_particle_x(sim.particles(), 2 * dx) / a);
+    fmt::print(
+        "dam break dx = a/{:.0f}, {}: T = {:.2f}  Z = {:.3f}, exact {:.4f}  (Martin & Moyce "
+        "{:.3f}, "
+        "Koshizuka & Oka {:.3f}, Ritter {:.3f})\n",
+        a / dx, to_string(cfg.numerics.integrator), T, Z.binned.back(), Z.exact.back(), mm.at(T),
+        ko.at(T), 1 + 2 * T);
+  }
+  return Z;
+}
+
+}  // namespace
+
 TEST_CASE("dam-break surge front between Martin & Moyce - 0.1 and Ritter",
           "[validation][dam_break]") {
   const Curve mm = read_curve("lethe_martin_moyce_n2eq2.txt");
   const Curve ko = read_curve("pysph_ko_data.txt");
   REQUIRE(mm.T.size() > 10);
-  const auto cfg = load_scene_config(std::string(SPH_SOURCE_DIR) + "/configs/dam_break.toml",
-                                     {"discretisation.dx=0.01", "time.end=0.3"});
-  const Real a = cfg.blocks[0].max[0] - cfg.blocks[0].min[0];
-  const Real scale = std::sqrt(2 * 9.81 / a);
-  Simulation<2, CubicSpline<2>> sim(cfg, CubicSpline<2>(cfg.h()));
-  int checked = 0;
-  for (Real T = 0.5; T <= 2.5 + 1e-9; T += 0.25) {
-    const Real t = T / scale;
-    while (sim.time() < t) sim.step(t);
-    const Real Z = (front_position(sim.particles(), 0.0, 2 * cfg.discretisation.dx) - 0.0) / a;
-    fmt::print(
-        "dam break dx = a/{:.0f}: T = {:.2f}  Z = {:.3f}  (Martin & Moyce {:.3f}, Koshizuka & Oka "
-        "{:.3f}, Ritter {:.3f})\n",
-        a / cfg.discretisation.dx, T, Z, mm.at(T), ko.at(T), 1 + 2 * T);
-    INFO("T = " << T << ", Z = " << Z);
-    CHECK(Z >= mm.at(T) - 0.1);
-    CHECK(Z <= 1 + 2 * T);
-    ++checked;
+  const auto Z = surge_fronts({}, mm, ko).binned;
+  REQUIRE(Z.size() == 9);
+  for (std::size_t k = 0; k < Z.size(); ++k) {
+    const Real T = 0.5 + 0.25 * static_cast<Real>(k);
+    INFO("T = " << T << ", Z = " << Z[k]);
+    CHECK(Z[k] >= mm.at(T) - 0.1);
+    CHECK(Z[k] <= 1 + 2 * T);
   }
-  CHECK(checked == 9);
+}
+
+TEST_CASE("dam-break surge front: the leapfrog integrator keeps the symplectic front",
+          "[validation][dam_break][leapfrog]") {
+  // One force evaluation per step instead of two, at the same CFL: the front must stay inside
+  // the same bounds and within dx / 10 of the symplectic front (measured: 0.2 mm)
+  // (docs/performance.md, "Accuracy effect of speed options").
+  const Curve mm = read_curve("lethe_martin_moyce_n2eq2.txt");
+  const Curve ko = read_curve("pysph_ko_data.txt");
+  const auto Zs = surge_fronts({}, mm, ko);
+  const auto Zl = surge_fronts({"numerics.integrator=\"leapfrog\""}, mm, ko);
+  REQUIRE(Zl.binned.size() == Zs.binned.size());
+  Real worst = 0;
+  for (std::size_t k = 0; k < Zl.binned.size(); ++k) {
+    const Real T = 0.5 + 0.25 * static_cast<Real>(k);
+    INFO("T = " << T << ", Z leapfrog = " << Zl.binned[k] << ", symplectic " << Zs.binned[k]);
+    CHECK(Zl.binned[k] >= mm.at(T) - 0.1);
+    CHECK(Zl.binned[k] <= 1 + 2 * T);
+    worst = std::max(worst, std::abs(Zl.exact[k] - Zs.exact[k]));
+  }
+  fmt::print("dam break: leapfrog against symplectic front, worst |dZ| = {:.4f} ({:.1f} mm)\n",
+             worst, worst * 250);
+  CHECK(worst < 0.004);  // dx / 10 = 1 mm
 }

@@ -7,6 +7,7 @@
 #include <sph/diag/conservation.hpp>
 #include <sph/kernels/kernels.hpp>
 #include <sph/scene/simulation.hpp>
+#include <vector>
 
 #include "pressure_profile.hpp"
 
@@ -94,28 +95,38 @@ TankResult settle_tank(const SceneConfig& cfg, const K& W) {
   r.rms_particle = std::sqrt(sq / counted);
   r.rms_speed = std::sqrt(2 * b1.kinetic / b1.mass[0]);
   fmt::print(
-      "hydrostatic ({}, {}) at t = {} s: worst layer error {:.4f}, particle errors rms {:.4f} "
+      "hydrostatic ({}, {}, {}) at t = {} s: worst layer error {:.4f}, particle errors rms {:.4f} "
       "worst {:.4f}, "
       "rms speed {:.2e} m/s, {} particles crossed a wall\n",
-      to_string(cfg.numerics.boundary), W.name, sim.time(), r.worst_layer, r.rms_particle,
-      r.worst_particle, r.rms_speed, r.crossed);
+      to_string(cfg.numerics.boundary), W.name, to_string(cfg.numerics.integrator), sim.time(),
+      r.worst_layer, r.rms_particle, r.worst_particle, r.rms_speed, r.crossed);
   return r;
 }
 
 }  // namespace
 
-TEST_CASE("hydrostatic tank with dummy-particle walls (Adami et al. 2012)",
-          "[validation][hydrostatic]") {
+TEST_CASE("hydrostatic tank with dummy-particle walls (Adami et al. 2012), either integrator",
+          "[validation][hydrostatic][leapfrog]") {
+  // The leapfrog (one force evaluation per step) must meet the same criteria and agree with the
+  // symplectic scheme's errors to 1e-3, a thirtieth of the criterion (measured: 7e-5 and 3e-5).
   for (const char* kernel : {"wendland_c2", "cubic_spline"}) {
-    const auto cfg = hydrostatic_scene("adami", kernel);
-    const auto r =
-        with_kernel<2>(kernel, cfg.h(), [&](const auto& W) { return settle_tank(cfg, W); });
-    INFO("kernel " << kernel);
-    CHECK(r.mass_exact);
-    CHECK(r.crossed == 0);
-    CHECK(r.worst_layer < 0.03);
-    CHECK(r.rms_particle < 0.03);
-    CHECK(r.rms_speed < 0.01 * std::sqrt(9.81 * 0.4));  // settled: 1% of the wave speed
+    auto cfg = hydrostatic_scene("adami", kernel);
+    std::vector<TankResult> r;
+    for (const Integrator it : {Integrator::symplectic, Integrator::leapfrog}) {
+      cfg.numerics.integrator = it;
+      r.push_back(
+          with_kernel<2>(kernel, cfg.h(), [&](const auto& W) { return settle_tank(cfg, W); }));
+      INFO("kernel " << kernel << ", " << to_string(it));
+      CHECK(r.back().mass_exact);
+      CHECK(r.back().crossed == 0);
+      CHECK(r.back().worst_layer < 0.03);
+      CHECK(r.back().rms_particle < 0.03);
+      CHECK(r.back().rms_speed < 0.01 * std::sqrt(9.81 * 0.4));  // settled: 1% of the wave speed
+    }
+    fmt::print("hydrostatic {}: leapfrog - symplectic: worst layer {:+.5f}, rms particle {:+.5f}\n",
+               kernel, r[1].worst_layer - r[0].worst_layer, r[1].rms_particle - r[0].rms_particle);
+    CHECK(std::abs(r[1].worst_layer - r[0].worst_layer) < 1e-3);
+    CHECK(std::abs(r[1].rms_particle - r[0].rms_particle) < 1e-3);
   }
 }
 

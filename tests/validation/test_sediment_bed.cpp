@@ -53,8 +53,12 @@ Real phase_mass(const Particles<2>& p, int phase) {
 
 }  // namespace
 
-TEST_CASE("sediment bed under still water stays at rest", "[validation][sediment]") {
-  const auto cfg = load_scene_config(kScene);
+namespace {
+
+/// The bed of configs/bed_at_rest.toml (with `overrides`) under still water to its end time:
+/// the sand stays at rest and its effective pressure is the buoyant weight above it.
+void check_bed_at_rest(const std::vector<std::string>& overrides) {
+  const auto cfg = load_scene_config(kScene, overrides);
   const Real dx = cfg.discretisation.dx, L = 0.4, H = 0.3, bed = 0.1;
   Sim sim(cfg, CubicSpline<2>(cfg.h()));
   const auto top0 = bed_tops(sim.particles(), L, dx);
@@ -91,11 +95,12 @@ TEST_CASE("sediment bed under still water stays at rest", "[validation][sediment
   for (std::size_t k = 0; k < top.size(); ++k) moved = std::max(moved, std::abs(top[k] - top0[k]));
   const Real v_sand = max_speed(p, kSand);
   fmt::print(
-      "bed at rest, t = {:.2f} s: max sediment speed {:.2e} m/s (bound 1e-3 sqrt(g H) = {:.2e} "
+      "bed at rest ({}), t = {:.2f} s: max sediment speed {:.2e} m/s (bound 1e-3 sqrt(g H) = "
+      "{:.2e} "
       "m/s), max bed-surface displacement {:.2e} m = {:.2f} dx; effective pressure against the "
       "buoyant weight, worst row mean {:.1f} Pa ({:.1f}%), worst particle {:.1f} Pa ({:.1f}%) of "
       "the floor value {:.0f} Pa\n",
-      sim.time(), v_sand, bound, moved, moved / dx, worst_layer,
+      to_string(cfg.numerics.integrator), sim.time(), v_sand, bound, moved, moved / dx, worst_layer,
       100 * worst_layer / (buoyant * bed), worst_peff, 100 * worst_peff / (buoyant * bed),
       buoyant * bed);
   CHECK(v_sand < bound);
@@ -104,6 +109,17 @@ TEST_CASE("sediment bed under still water stays at rest", "[validation][sediment
   CHECK(worst_peff < 0.1 * buoyant * bed);
   CHECK(phase_mass(p, kSand) == Approx(m_sand).epsilon(1e-14));
   CHECK(phase_mass(p, kWater) == Approx(m_water).epsilon(1e-14));
+}
+
+}  // namespace
+
+TEST_CASE("sediment bed under still water stays at rest", "[validation][sediment]") {
+  check_bed_at_rest({});
+}
+
+TEST_CASE("sediment bed under still water stays at rest with the leapfrog integrator",
+          "[validation][sediment][leapfrog]") {
+  check_bed_at_rest({"numerics.integrator=\"leapfrog\""});
 }
 
 namespace {

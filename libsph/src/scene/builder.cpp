@@ -89,6 +89,7 @@ SimulationOptions<2> simulation_options(const SceneConfig& cfg) {
   o.step.cfl = cfg.numerics.cfl;
   o.step.force = cfg.numerics.force_factor;
   o.step.viscous = cfg.numerics.viscous_factor;
+  o.integrator = cfg.numerics.integrator;
   o.implicit.tolerance = cfg.numerics.viscous_tolerance;
   o.implicit.max_iterations = cfg.numerics.viscous_max_iterations;
   o.implicit.picard_updates = cfg.numerics.viscous_picard_updates;

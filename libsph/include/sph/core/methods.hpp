@@ -8,7 +8,9 @@
 
 namespace sph {
 
-enum class Integrator { symplectic };
+/// The time integrator: the symplectic position-Verlet scheme (two rate evaluations per step) or
+/// the kick-drift-kick leapfrog with predicted state (one evaluation per step).
+enum class Integrator { symplectic, leapfrog };
 enum class TimeStepMode { adaptive, fixed };
 enum class DensityDiffusion { none, molteni_colagrossi, fourtakas };
 enum class ViscosityOperator { strain_rate, morris };
@@ -28,7 +30,8 @@ enum class PoreSurface { contiguous, highest };
 /// The scene-file name of each method, the default first: the one table both ways (the reader's
 /// allowed values, to_string, the docs).
 constexpr auto method_names(Integrator) {
-  return std::array{std::pair{std::string_view("symplectic"), Integrator::symplectic}};
+  return std::array{std::pair{std::string_view("symplectic"), Integrator::symplectic},
+                    std::pair{std::string_view("leapfrog"), Integrator::leapfrog}};
 }
 constexpr auto method_names(TimeStepMode) {
   return std::array{std::pair{std::string_view("adaptive"), TimeStepMode::adaptive},

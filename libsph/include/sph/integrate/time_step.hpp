@@ -1,10 +1,11 @@
 #pragma once
 /// Adaptive time step: the smallest of the acoustic CFL, force and viscous limits
 /// (Monaghan 1992; Morris et al. 1997), and which one it was.
-///   dt_cfl = C_cfl h / (c_max + |v|_max),  dt_f = C_f sqrt(h / |a|_max),  dt_v = C_v h^2 / nu_max
+///   dt_cfl = C_cfl h / (c_max + |v|_max),  dt_f = C_f sqrt(h / |a|_max),  dt_v = s C_v h^2 /
+///   nu_max
 /// with nu_max the largest kinematic viscosity of any explicitly integrated phase (HBP phases:
 /// their cap eta_max / rho0); the implicitly integrated phases (terms/implicit_viscosity.hpp) do
-/// not limit it.
+/// not limit it; s is the integrator's viscous stability share (1, or 1/2 for the leapfrog).
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -17,6 +18,9 @@ struct TimeStepControl {
   bool fixed = false;
   Real dt_fixed = 1e-5;                           ///< [s]
   Real cfl = 0.2, force = 0.25, viscous = 0.125;  ///< [-]
+  /// [-] the integrator's share of the viscous limit: 1 for the symplectic scheme, 1/2 for the
+  /// leapfrog (its stability interval for a diffusive mode is half as long; integrate/leapfrog.hpp)
+  Real viscous_stability = 1;
 };
 
 struct StepLimit {
@@ -60,7 +64,7 @@ StepLimit next_time_step(const Particles<D>& p, const Model<D>& model, const Tim
   StepLimit s{acoustic_limit(m, model.h, c), DtLimit::cfl};
   const Real dtf = a2 > 0 ? c.force * std::sqrt(model.h / std::sqrt(a2)) : inf;
   if (dtf < s.dt) s = {dtf, DtLimit::force};
-  const Real dtv = nu > 0 ? c.viscous * model.h * model.h / nu : inf;
+  const Real dtv = nu > 0 ? c.viscous_stability * c.viscous * model.h * model.h / nu : inf;
   if (dtv < s.dt) s = {dtv, DtLimit::viscous};
   return s;
 }

@@ -7,6 +7,7 @@
 #include <memory>
 #include <sph/core/types.hpp>
 #include <sph/io/fields.hpp>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <typeindex>
@@ -58,6 +59,16 @@ class FieldRegistry {
   }
   void resize(Index n) {
     for (auto& e : entries_) e.resize(n);
+  }
+  /// Makes a registered scratch field persistent (permuted on sort, compacted on removal): for
+  /// state an integrator carries from one step to the next (the leapfrog's rates).
+  void make_persistent(const std::string& name) {
+    for (auto& e : entries_)
+      if (e.name == name) {
+        e.role = FieldRole::persistent;
+        return;
+      }
+    throw std::invalid_argument("FieldRegistry::make_persistent: no field '" + name + "'");
   }
   /// The fields written to snapshots, as typed views.
   std::vector<io::FieldView> output_views() const {

@@ -117,6 +117,15 @@ class Particles {
     avisc_on_ = true;
   }
   bool has_implicit_viscosity() const noexcept { return avisc_on_; }
+  /// The leapfrog integrator carries the rates (a, drho) and the half-kicked state (v0, rho0)
+  /// from one step to the next: they become persistent, so sorting and removal keep them with
+  /// their particles (a particle appended later starts with zero rates).
+  void enable_carried_rates() {
+    if (carried_on_) return;
+    for (const char* name : {"a", "drho", "v0", "rho0"}) reg_.make_persistent(name);
+    carried_on_ = true;
+  }
+  bool has_carried_rates() const noexcept { return carried_on_; }
 
   Index size() const noexcept { return static_cast<Index>(x.size()); }
   bool is_fluid(Index i) const noexcept { return kind[i] == Kind::fluid; }
@@ -196,7 +205,7 @@ class Particles {
   FieldRegistry reg_;
   std::vector<Index> keep_;  // erase_if's kept indices
   bool tau_on_ = false, vw_on_ = false, eta_on_ = false, peff_on_ = false, h_on_ = false,
-       xref_on_ = false, avisc_on_ = false;
+       xref_on_ = false, avisc_on_ = false, carried_on_ = false;
 };
 
 }  // namespace sph

@@ -1,10 +1,12 @@
 #pragma once
-/// A running scene: particles, cell grid, kernel and model, advanced by the symplectic scheme.
+/// A running scene: particles, cell grid, kernel and model, advanced by the symplectic scheme or
+/// the leapfrog ([numerics] integrator).
 /// The step reads like the algorithm; every pass is a free function with one job.
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <sph/boundary/dummy_particles.hpp>
+#include <sph/integrate/leapfrog.hpp>
 #include <sph/integrate/symplectic.hpp>
 #include <sph/integrate/time_step.hpp>
 #include <sph/neighbors/cell_grid.hpp>
@@ -51,11 +53,19 @@ class Simulation {
           std::string("Simulation: kernel ") + K::name + " with h = " + std::to_string(kernel.h) +
           " m does not match the model's h = " + std::to_string(model_.h) + " m");
     enable_model_fields(model_, p_);
+    if (leapfrog()) {
+      if (model_.implicit())
+        throw std::invalid_argument(
+            "Simulation: the leapfrog integrator needs explicit viscous integration (the implicit "
+            "viscous solve is built into the symplectic corrector)");
+      p_.enable_carried_rates();
+    }
     if (model_.saturated_sediment())
       pore_ = PorePressureColumns<D>(opt_.domain_min[0], opt_.domain_max[0], model_.dx, model_.h);
     fill(p_, static_cast<const Model<D>&>(model_));
     open_.fill(p_, model_.eos, -model_.gravity[1], t_);
     control_ = opt_.step;
+    if (leapfrog()) control_.viscous_stability = Real(0.5);
     implicit_control_ = opt_.implicit;
     split_ = opt_.implicit_excess;
     for (std::size_t k = 0; k < model_.eos.size(); ++k)
@@ -72,8 +82,16 @@ class Simulation {
       : Simulation(make_model(cfg), kernel, simulation_options(checked_kernel(cfg, kernel)),
                    [&cfg](Particles<D>& p, const Model<D>& m) { fill_particles(cfg, m, p); }) {}
 
-  /// One symplectic step; dt from the rates at the start of the step, clipped to `t_max`.
+  /// One step of the scene's integrator, clipped to end at `t_max` at the latest.
   void step(Real t_max) {
+    if (leapfrog())
+      leapfrog_step(t_max);
+    else
+      symplectic_step(t_max);
+  }
+
+  /// One symplectic step; dt from the rates at the start of the step, clipped to `t_max`.
+  void symplectic_step(Real t_max) {
     remove_due_gates();
     timed(times_.grid, [&] { grid_.bin(p_.x); });
     // Between re-sorts the grid reaches the particles through its index list ([neighbors]).
@@ -100,10 +118,31 @@ class Simulation {
         correct(p_, dt, wall_rho);
       wrap();
     });
-    t_ += dt;
-    dt_ = dt;
-    ++steps_;
-    open_.update(p_, model_.eos, -model_.gravity[1], t_, dt);
+    finish_step(dt);
+  }
+
+  /// One leapfrog step (integrate/leapfrog.hpp); dt from the rates the last step evaluated at
+  /// its end state (the first step evaluates them first), clipped to `t_max`. The grid bins the
+  /// drifted positions, so the evaluation's neighbour sets are exact.
+  void leapfrog_step(Real t_max) {
+    remove_due_gates();
+    if (!rates_carried_) {
+      timed(times_.grid, [&] { grid_.bin(p_.x); });
+      compute_rates();
+      rates_carried_ = true;
+    }
+    limit_ = next_time_step(p_, model_, control_);
+    const Real dt = std::min(limit_.dt, t_max - t_);
+    const bool wall_rho = model_.boundary == BoundaryMethod::dynamic;
+    timed(times_.integrate, [&] {
+      kick_drift(p_, dt, wall_rho);
+      wrap();
+    });
+    timed(times_.grid, [&] { grid_.bin(p_.x); });
+    if (steps_ % opt_.sort_interval == 0) timed(times_.sort, [&] { grid_.reorder(p_); });
+    compute_rates();
+    timed(times_.integrate, [&] { kick(p_, dt, wall_rho); });
+    finish_step(dt);
   }
 
   /// Pressure from the EOS, wall state, [apparent viscosity], [viscous stress], then continuity
@@ -181,7 +220,10 @@ class Simulation {
     steps_ = steps;
     limit_ = limit;
     gate_removed_ = std::move(gates);
+    // The leapfrog's rates of the saved state are restored with the particles.
+    rates_carried_ = leapfrog() && steps > 0;
   }
+  bool leapfrog() const noexcept { return opt_.integrator == Integrator::leapfrog; }
   /// Pair interactions (i, j) with r < support in the current configuration (diagnostic, slow).
   long count_pairs() const {
     long c = 0;
@@ -208,6 +250,12 @@ class Simulation {
     Vec<D> hi = o.domain_max;
     hi[0] += ob.reach(1);
     return hi;
+  }
+  void finish_step(Real dt) {
+    t_ += dt;
+    dt_ = dt;
+    ++steps_;
+    open_.update(p_, model_.eos, -model_.gravity[1], t_, dt);
   }
   void wrap() {
     if (opt_.periodic_x) wrap_periodic_x(p_, opt_.domain_min[0], grid_.period_x());
@@ -276,8 +324,9 @@ class Simulation {
   ImplicitViscosityControl implicit_control_;
   ViscousSolveStats last_solve_;
   ViscousTotals totals_;
-  bool split_ = false;  ///< viscous_integration = "implicit_excess"
-  Real mu_carry_ = 0;   ///< [Pa s] see carried_viscosity
+  bool split_ = false;          ///< viscous_integration = "implicit_excess"
+  Real mu_carry_ = 0;           ///< [Pa s] see carried_viscosity
+  bool rates_carried_ = false;  ///< leapfrog: p.a and p.drho hold the rates of the current state
   Real rho_implicit_ = std::numeric_limits<Real>::infinity();  ///< lightest implicit rho0
 };
 

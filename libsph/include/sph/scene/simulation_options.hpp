@@ -22,11 +22,12 @@ struct TimedRemoval {
 template <int D>
 struct SimulationOptions {
   Vec<D> domain_min = Vec<D>::Zero(), domain_max = Vec<D>::Ones();  ///< [m] the particles' box
-  bool periodic_x = false;            ///< wrap particles and neighbours across x
-  int cells_per_support = 1;          ///< neighbour cells per kernel support, [1, 3]
-  int sort_interval = 1;              ///< [steps] between Morton re-sorts of the storage
-  Real start_time = 0;                ///< [s]
-  TimeStepControl step;               ///< fixed or adaptive dt and its factors
+  bool periodic_x = false;    ///< wrap particles and neighbours across x
+  int cells_per_support = 1;  ///< neighbour cells per kernel support, [1, 3]
+  int sort_interval = 1;      ///< [steps] between Morton re-sorts of the storage
+  Real start_time = 0;        ///< [s]
+  Integrator integrator = Integrator::symplectic;  ///< two evaluations per step, or leapfrog's one
+  TimeStepControl step;                            ///< fixed or adaptive dt and its factors
   ImplicitViscosityControl implicit;  ///< the implicit viscous solve (model.implicit_viscous)
   bool implicit_excess = false;  ///< implicit only for the viscosity the explicit step cannot carry
   std::vector<TimedRemoval> gates;
