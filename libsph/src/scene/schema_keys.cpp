@@ -164,7 +164,10 @@ std::vector<KeySpec> keys_before_phases() {
        .name = "integrator",
        .type = K::choice,
        .choices = choices_of<Integrator>(),
-       .meaning = "time integrator",
+       .meaning = "time integrator: the symplectic position Verlet (two force evaluations per "
+                  "step) or the kick-drift-kick leapfrog (one: about half the wall time per "
+                  "simulated second; its viscous dt limit is halved; needs `viscous_integration = "
+                  "\"explicit\"`). docs/theory.md section 6, accuracy in docs/performance.md",
        .store = to_method(&N::integrator)},
       {.table = "numerics",
        .name = "time_step",
