@@ -3,7 +3,7 @@
 # final checkpoint (byte for byte), the same timeseries.csv, the same snapshots and XDMF index,
 # for a water dam break (also with [neighbors] re-sorting every 7 steps on 5x5 cells), a saturated
 # sand bed (also with the implicit viscous solve) and Zech's dam break with evolving h and a gate
-# removed after the restart; the water dam break and Zech's with the leapfrog integrator.
+# removed after the restart; the water dam break, Zech's and the implicit bed with the leapfrog.
 # Both stop with exit code 5 (--max-steps).
 source "$(dirname "$0")/sph_run_test.sh"
 
@@ -53,6 +53,9 @@ case_ leapfrog_water 60 120 dam_break.toml --set discretisation.dx=0.02 \
 case_ leapfrog_gate 10 60 zech_dambreak.toml --set discretisation.dx=0.02 \
   --set time.start=-0.004 --set discretisation.evolving_h=true --set time.output_interval=0.004 \
   --set numerics.integrator='"leapfrog"'
+case_ leapfrog_implicit 60 120 bed_at_rest.toml --set time.output_interval=0.005 \
+  --set numerics.integrator='"leapfrog"' --set numerics.viscous_integration='"implicit"' \
+  --set phases.sand.viscosity_cap=1e5
 
 # A stopped run resumed to its end completes: exit 0, run.json completed = true, a final
 # checkpoint and a final snapshot at the end time.

@@ -466,15 +466,6 @@ TEST_CASE("method names must be one of the allowed names", "[config]") {
     CHECK(s.key() == "walls[0].shape");
     require_contains(s.what(), {"\"tank\", \"rectangle\", \"circle\""});
   }
-  SECTION("the leapfrog needs explicit viscous integration") {
-    const ConfigError e = error_of(
-        with("[time]",
-             "[numerics]\nintegrator = \"leapfrog\"\nviscous_integration = \"implicit\"\n[time]"));
-    CHECK(e.key() == "numerics.integrator");
-    require_contains(e.what(), {"numerics.integrator = \"leapfrog\" needs "
-                                "numerics.viscous_integration = \"explicit\"",
-                                "got \"implicit\""});
-  }
   SECTION("a block's phase must exist") {
     const ConfigError e = error_of(with("phase = \"water\"", "phase = \"oil\""));
     CHECK(e.key() == "blocks[0].phase");

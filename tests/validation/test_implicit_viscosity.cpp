@@ -25,11 +25,16 @@ using namespace sph::test;
 TEST_CASE("implicit viscosity: Poiseuille start-up at 10x and 100x the explicit viscous step",
           "[validation][implicit]") {
   const Real h = 1.3 * kL / 30, dt_visc = 0.125 * h * h / kNu;
-  for (Real factor : {10.0, 100.0}) {
+  // The symplectic scheme at 10x and 100x; the leapfrog (whose second kick is the solve) at 10x.
+  for (const auto& [factor, integrator] :
+       {std::pair{10.0, "symplectic"}, {100.0, "symplectic"}, {10.0, "leapfrog"}}) {
     // c0 such that the acoustic step 0.2 h / c0 stays above dt (Mach 2e-3 at 100x).
     const Real dt = factor * dt_visc, c0 = std::min(0.002, 0.2 * h / (2 * dt));
     const auto cfg = poiseuille_scene(
-        fmt::format("time_step = \"fixed\"\ndt = {}\nviscous_integration = \"implicit\"", dt), c0);
+        fmt::format("time_step = \"fixed\"\ndt = {}\nviscous_integration = \"implicit\"\n"
+                    "integrator = \"{}\"",
+                    dt, integrator),
+        c0);
     Simulation<2, CubicSpline<2>> sim(cfg, CubicSpline<2>(cfg.h()));
     REQUIRE(sim.model().implicit());
     const auto& p = sim.particles();
@@ -37,17 +42,18 @@ TEST_CASE("implicit viscosity: Poiseuille start-up at 10x and 100x the explicit 
       while (sim.time() < t_check - 1e-12) sim.step(t_check);
       const Real err = poiseuille_error(p, sim.time());
       fmt::print(
-          "implicit Poiseuille, dt = {:.0f} x explicit ({:.3g} s): t = {:.2f} s, relative L2 "
+          "implicit Poiseuille, {}, dt = {:.0f} x explicit ({:.3g} s): t = {:.2f} s, relative L2 "
           "error {:.4f}, {} BiCGStab iterations in the last step\n",
-          factor, dt, sim.time(), err, sim.viscous_solve().iterations);
+          integrator, factor, dt, sim.time(), err, sim.viscous_solve().iterations);
       if (factor == 10 && t_check == 1.0) CHECK(err < 0.02);
     }
     Real umax = 0;
     for (Index i = 0; i < p.size(); ++i)
       if (p.is_fluid(i)) umax = std::max(umax, p.v[i][0]);
     const Real u_c = kF * kL * kL / (8 * kNu);
-    fmt::print("implicit Poiseuille, {:.0f}x: centreline {:.5e} m/s (analytic {:.5e}, {:+.2f}%)\n",
-               factor, umax, u_c, 100 * (umax / u_c - 1));
+    fmt::print(
+        "implicit Poiseuille, {}, {:.0f}x: centreline {:.5e} m/s (analytic {:.5e}, {:+.2f}%)\n",
+        integrator, factor, umax, u_c, 100 * (umax / u_c - 1));
     if (factor == 10) CHECK(umax == Approx(u_c).epsilon(0.01));
   }
 }

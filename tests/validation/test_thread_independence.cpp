@@ -90,10 +90,10 @@ TEST_CASE("1 and 2 threads give identical sediment states in every field",
       {"zech_dambreak.toml",
        {"discretisation.dx=0.02", "time.start=-0.004", "discretisation.evolving_h=true",
         "numerics.viscous_integration=\"implicit\""}},
-      // The leapfrog: its carried rates are fields too.
+      // The leapfrog (its carried rates are fields too), with the implicit viscous solve.
       {"zech_dambreak.toml",
        {"discretisation.dx=0.02", "time.start=-0.004", "discretisation.evolving_h=true",
-        "numerics.integrator=\"leapfrog\""}},
+        "numerics.integrator=\"leapfrog\"", "numerics.viscous_integration=\"implicit_excess\""}},
   };
   for (const auto& c : cases) {
     const auto cfg = load_scene_config(dir + c.file, c.sets);

@@ -114,12 +114,6 @@ void read_numerics(const Context& ctx, toml::table& root, SceneConfig& cfg) {
            fmt::format("numerics.viscous_integration = \"{}\" needs numerics.viscosity_operator = "
                        "\"morris\" (the implicit solve is the Morris operator), got \"{}\"",
                        to_string(c.viscous_integration), to_string(c.viscosity_operator)));
-  if (c.implicit_viscosity() && c.integrator == Integrator::leapfrog)
-    t.fail("integrator",
-           fmt::format("numerics.integrator = \"leapfrog\" needs numerics.viscous_integration = "
-                       "\"explicit\" (the implicit viscous solve is part of the symplectic "
-                       "corrector), got \"{}\"",
-                       to_string(c.viscous_integration)));
 }
 
 void read_phases(const Context& ctx, toml::table& root, SceneConfig& cfg) {

@@ -166,8 +166,8 @@ std::vector<KeySpec> keys_before_phases() {
        .choices = choices_of<Integrator>(),
        .meaning = "time integrator: the symplectic position Verlet (two force evaluations per "
                   "step) or the kick-drift-kick leapfrog (one: about half the wall time per "
-                  "simulated second; its viscous dt limit is halved; needs `viscous_integration = "
-                  "\"explicit\"`). docs/theory.md section 6, accuracy in docs/performance.md",
+                  "simulated second; its explicit viscous dt limit is halved). docs/theory.md "
+                  "section 6, accuracy in docs/performance.md",
        .store = to_method(&N::integrator)},
       {.table = "numerics",
        .name = "time_step",

@@ -11,7 +11,9 @@
 /// symplectic one (docs/theory.md section 6), so the viscous time-step limit is halved. v^h and
 /// rho^h live in v0 and rho0, the rates in a and drho: all four persistent
 /// (Particles::enable_carried_rates). Walls and buffer particles move at their velocity, as in
-/// the symplectic scheme; dynamic walls kick their density.
+/// the symplectic scheme; dynamic walls kick their density. With implicit viscosity the
+/// implicitly integrated particles take their new velocity from the solve (scene/simulation.hpp).
+#include <sph/integrate/symplectic.hpp>
 #include <sph/particles/particles.hpp>
 
 namespace sph {
@@ -42,15 +44,16 @@ void kick_drift(Particles<D>& p, Real dt, bool wall_density) {
   }
 }
 
-/// The second kick, with the rates evaluated at the drifted, predicted state.
-template <int D>
-void kick(Particles<D>& p, Real dt, bool wall_density) {
+/// The second kick, with the rates evaluated at the drifted, predicted state. `solved(i)` is
+/// true for the particles whose new velocity is in p.v already (the implicit viscous solve).
+template <int D, class Solved = NoSolvedVelocity>
+void kick(Particles<D>& p, Real dt, bool wall_density, Solved solved = {}) {
   const Index n = p.size();
   const Real half = Real(0.5) * dt;
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
     const bool fluid = p.is_fluid(i);
-    if (fluid) p.v[i] = p.v0[i] + half * p.a[i];
+    if (fluid && !solved(i)) p.v[i] = p.v0[i] + half * p.a[i];
     if (fluid || wall_density) p.rho[i] = p.rho0[i] + half * p.drho[i];
   }
 }

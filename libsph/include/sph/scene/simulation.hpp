@@ -53,13 +53,7 @@ class Simulation {
           std::string("Simulation: kernel ") + K::name + " with h = " + std::to_string(kernel.h) +
           " m does not match the model's h = " + std::to_string(model_.h) + " m");
     enable_model_fields(model_, p_);
-    if (leapfrog()) {
-      if (model_.implicit())
-        throw std::invalid_argument(
-            "Simulation: the leapfrog integrator needs explicit viscous integration (the implicit "
-            "viscous solve is built into the symplectic corrector)");
-      p_.enable_carried_rates();
-    }
+    if (leapfrog()) p_.enable_carried_rates();
     if (model_.saturated_sediment())
       pore_ = PorePressureColumns<D>(opt_.domain_min[0], opt_.domain_max[0], model_.dx, model_.h);
     fill(p_, static_cast<const Model<D>&>(model_));
@@ -124,11 +118,17 @@ class Simulation {
   /// One leapfrog step (integrate/leapfrog.hpp); dt from the rates the last step evaluated at
   /// its end state (the first step evaluates them first), clipped to `t_max`. The grid bins the
   /// drifted positions, so the evaluation's neighbour sets are exact.
+  /// With implicit viscosity the implicit particles kick with a(n) + a_visc (the last solve's
+  /// viscous acceleration) and take their new velocity from the backward-Euler solve of
+  /// v' = v + dt/2 (a_E(n) + a_E(n+1)) + dt a_visc(v') instead of the second kick.
   void leapfrog_step(Real t_max) {
     remove_due_gates();
+    const bool implicit = model_.implicit();
     if (!rates_carried_) {
       timed(times_.grid, [&] { grid_.bin(p_.x); });
+      if (implicit && split_) mu_carry_ = carried_viscosity();
       compute_rates();
+      if (implicit) add_lagged_viscous_acceleration();
       rates_carried_ = true;
     }
     limit_ = next_time_step(p_, model_, control_);
@@ -140,8 +140,21 @@ class Simulation {
     });
     timed(times_.grid, [&] { grid_.bin(p_.x); });
     if (steps_ % opt_.sort_interval == 0) timed(times_.sort, [&] { grid_.reorder(p_); });
+    if (implicit && split_) mu_carry_ = carried_viscosity();
     compute_rates();
-    timed(times_.integrate, [&] { kick(p_, dt, wall_rho); });
+    if (implicit)
+      timed(times_.viscous_solve, [&] {
+        leapfrog_viscous_start(dt);
+        solve_viscous(dt);
+      });
+    timed(times_.integrate, [&] {
+      if (implicit)
+        kick(p_, dt, wall_rho,
+             [this](Index i) SPH_INLINE { return implicitly_viscous(p_, model_, i); });
+      else
+        kick(p_, dt, wall_rho);
+    });
+    if (implicit) add_lagged_viscous_acceleration();  // the next kick's and dt's a(n+1)
     finish_step(dt);
   }
 
@@ -276,7 +289,8 @@ class Simulation {
   Real carried_viscosity() const {
     const Real dt_a = control_.fixed ? control_.dt_fixed
                                      : acoustic_limit(fluid_maxima(p_, model_), model_.h, control_);
-    return 2 * control_.viscous * model_.h * model_.h * rho_implicit_ / dt_a;
+    return 2 * control_.viscous_stability * control_.viscous * model_.h * model_.h * rho_implicit_ /
+           dt_a;
   }
   /// The predictor's viscous term of the implicit particles: the viscous acceleration of the
   /// last solve (zero at the start), so that v* = v + dt/2 (a(n) + a_visc).
@@ -285,6 +299,16 @@ class Simulation {
 #pragma omp parallel for schedule(static)
     for (Index i = 0; i < n; ++i)
       if (implicitly_viscous(p_, model_, i)) p_.a[i] += p_.a_visc[i];
+  }
+  /// The leapfrog's implicit particles: the solve starts from v~ = v0 + dt a (terms/
+  /// implicit_viscosity.hpp), so v0 becomes v^h - dt/2 (a_visc + a_E(n+1)), which makes v~ =
+  /// v + dt/2 (a_E(n) + a_E(n+1)): the first kick's lagged viscous part is replaced by the solve.
+  void leapfrog_viscous_start(Real dt) {
+    const Index n = p_.size();
+    const Real half = Real(0.5) * dt;
+#pragma omp parallel for schedule(static)
+    for (Index i = 0; i < n; ++i)
+      if (implicitly_viscous(p_, model_, i)) p_.v0[i] -= half * (p_.a_visc[i] + p_.a[i]);
   }
   /// The backward-Euler viscous solve of the corrector, with `picard_updates` re-evaluations of
   /// the apparent viscosity at the solved velocity.
