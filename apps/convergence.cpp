@@ -62,6 +62,7 @@ namespace ec = sph::exit_code;
 constexpr double kBridgeFrontTime = 0.6;  ///< [s] the paper's wave-front comparison time
 constexpr double kCfls[] = {0.1, 0.2, 0.3};
 constexpr const char* kKernels[] = {"cubic_spline", "wendland_c2"};
+constexpr const char* kIntegrators[] = {"symplectic", "leapfrog"};
 constexpr int kCellsPerSupport = 2;  ///< [neighbors] cells of half a support: a 5x5 stencil
 constexpr int kSortInterval = 10;    ///< [neighbors] Morton re-sort every 10 steps
 constexpr const char* kPrecision =
@@ -277,6 +278,16 @@ std::vector<Run> make_runs(const CaseDef& c, const Options& opt, const std::vect
   };
   neighbors_knob("cells_per_support", "cells", kCellsPerSupport, cfg.neighbors.cells_per_support);
   neighbors_knob("sort_interval", "sort", kSortInterval, cfg.neighbors.sort_interval);
+  // The integrator: the leapfrog's one force evaluation per step against the symplectic two.
+  for (const char* it : kIntegrators) {
+    if (sph::to_string(cfg.numerics.integrator) == it) continue;
+    Run r;
+    r.knob = "integrator";
+    r.value = it;
+    r.dp = kdp;
+    r.folder = fmt::format("knob_integrator_{}_dp_{}", it, shortest(kdp));
+    add(r, {fmt::format("numerics.integrator=\"{}\"", it)});
+  }
   return runs;
 }
 
@@ -391,6 +402,7 @@ class Runner {
     const double dx = r.dp;
     if (c_.name == "dam_break") {
       r.cost = convergence::read_cost(dir + "/run.json");
+      r.cost.evaluations_per_step = convergence::evaluations_per_step(r.config_json);
       // The leading edge of all fluid from the back wall, gaps below front_bin dx followed.
       const auto fronts = convergence::snapshot_fronts(dir, [&](const sph::io::Snapshot& s) {
         return convergence::leading_edge(convergence::fluid_x(s), c_.x0, c_.front_gap * dx, dx);
@@ -401,6 +413,7 @@ class Runner {
       r.err = {fe.rms_over_a * c_.a, fe.rms_over_a};
     } else {
       r.cost = convergence::read_cost(dir + "/summary.json");
+      r.cost.evaluations_per_step = convergence::evaluations_per_step(r.config_json);
       // bridge_scour's wave front on particles: water whose top stands above the tailwater by
       // max(2 dx, 5% of the head), followed from the gate with gaps below 2 dx.
       const double rise = c_.tailwater + std::max(2 * dx, 0.05 * (c_.head - c_.tailwater));
@@ -629,7 +642,8 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   cli.add_option("--set", opt.sets, "override a scene key of every run, e.g. --set time.end=0.3");
   cli.add_flag("--knobs", opt.knobs,
-               "also run the kernel, CFL and [neighbors] knobs at the finest dp (or --knob-dp)");
+               "also run the kernel, CFL, [neighbors] and integrator knobs at the finest dp (or "
+               "--knob-dp)");
   cli.add_option("--knob-dp", opt.knob_dp, "spacing of the knob runs [m] (implies --knobs)")
       ->check(CLI::PositiveNumber);
   cli.add_option("--bin-dir", opt.bin_dir,

@@ -35,15 +35,24 @@ inline double interpolate(const std::vector<double>& t, const std::vector<double
 /// The cost of a run, as its app recorded it.
 struct Cost {
   long particles = 0, steps = 0;
-  double end_time = kNaN;   ///< [s] simulated
-  double wall_time = kNaN;  ///< [s] the app's own wall time of the run (set-up, steps, output)
-  /// Particles x force evaluations (2 per symplectic step) / wall time [1/s].
+  double end_time = kNaN;        ///< [s] simulated
+  double wall_time = kNaN;       ///< [s] the app's own wall time of the run (set-up, steps, output)
+  int evaluations_per_step = 2;  ///< force evaluations: 2 per symplectic step, 1 per leapfrog step
+  /// Particles x force evaluations / wall time [1/s].
   double particle_steps_per_second() const {
-    return wall_time > 0
-               ? 2.0 * static_cast<double>(particles) * static_cast<double>(steps) / wall_time
-               : kNaN;
+    return wall_time > 0 ? evaluations_per_step * static_cast<double>(particles) *
+                               static_cast<double>(steps) / wall_time
+                         : kNaN;
   }
 };
+
+/// Force evaluations per step of a resolved scene (its numerics.integrator).
+inline int evaluations_per_step(const std::string& config_json) {
+  const auto j = sph::apps::Json::parse(config_json, nullptr, /*allow_exceptions=*/false);
+  const sph::apps::Json* n = j.is_discarded() ? nullptr : sph::apps::member(&j, "numerics");
+  const sph::apps::Json* it = n ? sph::apps::member(n, "integrator") : nullptr;
+  return it && it->is_string() && it->get<std::string>() == "leapfrog" ? 1 : 2;
+}
 
 /// The cost from a JSON record with "particles", "steps", "end_time_s", "wall_time_s" and
 /// "completed" (run.json of sph_run, summary.json of bridge_scour). Throws if one is missing.
