@@ -248,46 +248,33 @@ std::vector<Run> make_runs(const CaseDef& c, const Options& opt, const std::vect
     baseline.folder = "knob_baseline_dp_" + shortest(kdp);
     add(baseline, {});
   }
-  for (const char* k : kKernels) {
-    if (cfg.discretisation.kernel == k) continue;
+  // One run per knob value other than the scene's, in folder knob_FOLDER_VALUE_dp_DP.
+  const auto knob = [&](const char* name, const char* folder, const std::string& value,
+                        std::string set) {
     Run r;
-    r.knob = "kernel";
-    r.value = k;
-    r.dp = kdp;
-    r.folder = fmt::format("knob_kernel_{}_dp_{}", k, shortest(kdp));
-    add(r, {fmt::format("discretisation.kernel=\"{}\"", k)});
-  }
-  for (double cfl : kCfls) {
-    if (std::abs(cfl - cfg.numerics.cfl) < 1e-12) continue;
-    Run r;
-    r.knob = "cfl";
-    r.value = shortest(cfl);
-    r.dp = kdp;
-    r.folder = fmt::format("knob_cfl_{}_dp_{}", shortest(cfl), shortest(kdp));
-    add(r, {"numerics.cfl=" + shortest(cfl)});
-  }
-  // The neighbour-search knobs of [neighbors]: speed only, the same pairs in another order.
-  const auto neighbors_knob = [&](const char* key, const char* folder, int value, int current) {
-    if (value == current) return;
-    Run r;
-    r.knob = key;
-    r.value = std::to_string(value);
+    r.knob = name;
+    r.value = value;
     r.dp = kdp;
     r.folder = fmt::format("knob_{}_{}_dp_{}", folder, value, shortest(kdp));
-    add(r, {fmt::format("neighbors.{}={}", key, value)});
+    add(r, {std::move(set)});
   };
-  neighbors_knob("cells_per_support", "cells", kCellsPerSupport, cfg.neighbors.cells_per_support);
-  neighbors_knob("sort_interval", "sort", kSortInterval, cfg.neighbors.sort_interval);
+  for (const char* k : kKernels)
+    if (cfg.discretisation.kernel != k)
+      knob("kernel", "kernel", k, fmt::format("discretisation.kernel=\"{}\"", k));
+  for (double cfl : kCfls)
+    if (std::abs(cfl - cfg.numerics.cfl) >= 1e-12)
+      knob("cfl", "cfl", shortest(cfl), "numerics.cfl=" + shortest(cfl));
+  // The neighbour-search knobs of [neighbors]: speed only, the same pairs in another order.
+  if (kCellsPerSupport != cfg.neighbors.cells_per_support)
+    knob("cells_per_support", "cells", std::to_string(kCellsPerSupport),
+         fmt::format("neighbors.cells_per_support={}", kCellsPerSupport));
+  if (kSortInterval != cfg.neighbors.sort_interval)
+    knob("sort_interval", "sort", std::to_string(kSortInterval),
+         fmt::format("neighbors.sort_interval={}", kSortInterval));
   // The integrator: the leapfrog's one force evaluation per step against the symplectic two.
-  for (const char* it : kIntegrators) {
-    if (sph::to_string(cfg.numerics.integrator) == it) continue;
-    Run r;
-    r.knob = "integrator";
-    r.value = it;
-    r.dp = kdp;
-    r.folder = fmt::format("knob_integrator_{}_dp_{}", it, shortest(kdp));
-    add(r, {fmt::format("numerics.integrator=\"{}\"", it)});
-  }
+  for (const char* it : kIntegrators)
+    if (sph::to_string(cfg.numerics.integrator) != it)
+      knob("integrator", "integrator", it, fmt::format("numerics.integrator=\"{}\"", it));
   return runs;
 }
 
