@@ -218,7 +218,9 @@ std::vector<Run> make_runs(const CaseDef& c, const Options& opt, const std::vect
   };
   std::vector<Run> runs;
   const auto add = [&](Run r, const std::vector<std::string>& extra) {
-    r.config_json = load(r.dp, extra, r.sets).resolved_json;
+    const sph::SceneConfig s = load(r.dp, extra, r.sets);
+    r.config_json = s.resolved_json;
+    r.cost.evaluations_per_step = sph::evaluations_per_step(s.numerics.integrator);
     runs.push_back(std::move(r));
   };
   for (double dp : dps) {
@@ -240,9 +242,11 @@ std::vector<Run> make_runs(const CaseDef& c, const Options& opt, const std::vect
   baseline.value = fmt::format("{}, cfl {}", cfg.discretisation.kernel, shortest(cfg.numerics.cfl));
   if (in_ladder != dps.end()) {
     baseline.ladder_level = static_cast<int>(in_ladder - dps.begin());
-    baseline.folder = runs[static_cast<std::size_t>(baseline.ladder_level)].folder;
-    baseline.sets = runs[static_cast<std::size_t>(baseline.ladder_level)].sets;
-    baseline.config_json = runs[static_cast<std::size_t>(baseline.ladder_level)].config_json;
+    const Run& level = runs[static_cast<std::size_t>(baseline.ladder_level)];
+    baseline.folder = level.folder;
+    baseline.sets = level.sets;
+    baseline.config_json = level.config_json;
+    baseline.cost = level.cost;  // its evaluations per step
     runs.push_back(baseline);
   } else {
     baseline.folder = "knob_baseline_dp_" + shortest(kdp);
@@ -388,8 +392,7 @@ class Runner {
   void measure(Run& r, const std::string& dir) {
     const double dx = r.dp;
     if (c_.name == "dam_break") {
-      r.cost = convergence::read_cost(dir + "/run.json");
-      r.cost.evaluations_per_step = convergence::evaluations_per_step(r.config_json);
+      r.cost = convergence::read_cost(dir + "/run.json", r.cost.evaluations_per_step);
       // The leading edge of all fluid from the back wall, gaps below front_bin dx followed.
       const auto fronts = convergence::snapshot_fronts(dir, [&](const sph::io::Snapshot& s) {
         return convergence::leading_edge(convergence::fluid_x(s), c_.x0, c_.front_gap * dx, dx);
@@ -399,8 +402,7 @@ class Runner {
       r.q = {convergence::interpolate(fronts.t, fronts.x, c_.front_time)};
       r.err = {fe.rms_over_a * c_.a, fe.rms_over_a};
     } else {
-      r.cost = convergence::read_cost(dir + "/summary.json");
-      r.cost.evaluations_per_step = convergence::evaluations_per_step(r.config_json);
+      r.cost = convergence::read_cost(dir + "/summary.json", r.cost.evaluations_per_step);
       // bridge_scour's wave front on particles: water whose top stands above the tailwater by
       // max(2 dx, 5% of the head), followed from the gate with gaps below 2 dx.
       const double rise = c_.tailwater + std::max(2 * dx, 0.05 * (c_.head - c_.tailwater));

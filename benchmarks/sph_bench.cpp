@@ -153,7 +153,7 @@ int main(int argc, char** argv) {
         static_cast<double>(sim.viscous_totals().iterations - cg0) / std::max(steps, 1);
     const long n = sim.particles().size();
     const long pairs = sim.count_pairs();  // ordered pairs i != j within the support
-    const int evals_per_step = integrator == "leapfrog" ? 1 : 2;
+    const int evals_per_step = sph::evaluations_per_step(cfg.numerics.integrator);
     const double evals = static_cast<double>(evals_per_step) * steps;  // force evaluations
     const double pss = n * evals / wall;
     const double ips = static_cast<double>(pairs) * evals / wall;

@@ -37,7 +37,7 @@ struct Cost {
   long particles = 0, steps = 0;
   double end_time = kNaN;        ///< [s] simulated
   double wall_time = kNaN;       ///< [s] the app's own wall time of the run (set-up, steps, output)
-  int evaluations_per_step = 2;  ///< force evaluations: 2 per symplectic step, 1 per leapfrog step
+  int evaluations_per_step = 2;  ///< force evaluations per step (sph::evaluations_per_step)
   /// Particles x force evaluations / wall time [1/s].
   double particle_steps_per_second() const {
     return wall_time > 0 ? evaluations_per_step * static_cast<double>(particles) *
@@ -46,17 +46,10 @@ struct Cost {
   }
 };
 
-/// Force evaluations per step of a resolved scene (its numerics.integrator).
-inline int evaluations_per_step(const std::string& config_json) {
-  const auto j = sph::apps::Json::parse(config_json, nullptr, /*allow_exceptions=*/false);
-  const sph::apps::Json* n = j.is_discarded() ? nullptr : sph::apps::member(&j, "numerics");
-  const sph::apps::Json* it = n ? sph::apps::member(n, "integrator") : nullptr;
-  return it && it->is_string() && it->get<std::string>() == "leapfrog" ? 1 : 2;
-}
-
 /// The cost from a JSON record with "particles", "steps", "end_time_s", "wall_time_s" and
-/// "completed" (run.json of sph_run, summary.json of bridge_scour). Throws if one is missing.
-inline Cost read_cost(const std::string& path) {
+/// "completed" (run.json of sph_run, summary.json of bridge_scour), for a scene whose integrator
+/// evaluates the rates `evaluations_per_step` times a step. Throws if one is missing.
+inline Cost read_cost(const std::string& path, int evaluations_per_step) {
   const auto j = sph::apps::read_json_file(path);
   if (!j) throw std::runtime_error(path + " is missing or not valid JSON");
   if (!sph::apps::is_true(sph::apps::member(j.get(), "completed")))
@@ -71,6 +64,7 @@ inline Cost read_cost(const std::string& path) {
   c.steps = static_cast<long>(number("steps"));
   c.end_time = number("end_time_s");
   c.wall_time = number("wall_time_s");
+  c.evaluations_per_step = evaluations_per_step;
   return c;
 }
 

@@ -83,8 +83,9 @@ steps = {r["value"]: int(r["steps"]) for r in k[2:4]}
 front = next(c for c in k[0] if c.startswith("front_x_t"))
 for r in k[4:6]:
     assert abs(float(r[front]) - float(k[0][front])) < 1e-6, (r, k[0])
-# The leapfrog takes the same steps (the acoustic limit) and keeps the front within dx / 10.
-assert int(k[6]["steps"]) == int(k[0]["steps"]), (k[6], k[0])
+# The leapfrog takes the acoustic limit's steps (to 1%: c and |v| of its own state) and keeps
+# the front within dx / 10.
+assert abs(int(k[6]["steps"]) - int(k[0]["steps"])) <= 0.01 * int(k[0]["steps"]), (k[6], k[0])
 assert abs(float(k[6][front]) - float(k[0][front])) < 0.002, (k[6], k[0])
 assert steps["0.1"] > int(k[0]["steps"]) > steps["0.3"], steps   # a smaller CFL takes more steps
 cfg = json.load(open(os.path.join(d, "knob_kernel_wendland_c2_dp_0.02", "run.json")))["config"]

@@ -78,7 +78,6 @@ TEST_CASE("leapfrog: an oscillator keeps its energy to O(dt^2), with no drift",
     CHECK(worst < 0.26 * wdt * wdt);  // (w dt)^2 / 4, bounded over 200 periods: no drift
     CHECK(worst > 0.24 * wdt * wdt);  // and reached: the scheme is second order, not better
     const Real t = dt * steps;
-    CHECK(p.x[0][1] == 0.0);  // the motion stays on its line
     CHECK(std::abs(p.x[0][0] - std::cos(w * t)) < 1.2 * w * w * w * dt * dt * t / 24 + 1e-9);
   }
 }

@@ -85,6 +85,11 @@ constexpr std::string_view to_string(E e) {
   return "?";
 }
 
+/// Force evaluations (rate passes) per step of an integrator.
+constexpr int evaluations_per_step(Integrator i) noexcept {
+  return i == Integrator::leapfrog ? 1 : 2;
+}
+
 /// What limited the last time step.
 enum class DtLimit { fixed, cfl, force, viscous };
 inline const char* to_string(DtLimit l) noexcept {

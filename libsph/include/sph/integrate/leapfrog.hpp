@@ -26,20 +26,16 @@ void kick_drift(Particles<D>& p, Real dt, bool wall_density) {
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
     const bool fluid = p.is_fluid(i);
-    p.x0[i] = p.x[i];  // every saved field defined, for every particle (restart, threads)
     if (fluid) {
       p.v0[i] = p.v[i] + half * p.a[i];
       p.x[i] += dt * p.v0[i];
       p.v[i] = p.v0[i] + half * p.a[i];
     } else {
-      p.v0[i] = p.v[i];
       p.x[i] += dt * p.v[i];
     }
     if (fluid || wall_density) {
       p.rho0[i] = p.rho[i] + half * p.drho[i];
       p.rho[i] = p.rho0[i] + half * p.drho[i];
-    } else {
-      p.rho0[i] = p.rho[i];
     }
   }
 }

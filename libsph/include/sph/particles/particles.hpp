@@ -125,7 +125,6 @@ class Particles {
     for (const char* name : {"a", "drho", "v0", "rho0"}) reg_.make_persistent(name);
     carried_on_ = true;
   }
-  bool has_carried_rates() const noexcept { return carried_on_; }
 
   Index size() const noexcept { return static_cast<Index>(x.size()); }
   bool is_fluid(Index i) const noexcept { return kind[i] == Kind::fluid; }
@@ -190,9 +189,11 @@ class Particles {
     const Index n = size();
     a.resize(n, Vec<D>::Zero());
     drho.resize(n, 0);
-    x0.resize(n);
-    v0.resize(n);
-    rho0.resize(n);
+    // Value-defined, not Eigen's uninitialised default: a field no pass writes for some particles
+    // (the leapfrog's x0, a wall's v0) is still the same in a checkpoint and on any thread count.
+    x0.resize(n, Vec<D>::Zero());
+    v0.resize(n, Vec<D>::Zero());
+    rho0.resize(n, 0);
     if (tau_on_) tau.resize(n, Mat<D>::Zero());
     if (eta_on_) eta.resize(n, 0);
     if (peff_on_) p_eff.resize(n, 0);

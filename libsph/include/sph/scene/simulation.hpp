@@ -91,9 +91,7 @@ class Simulation {
     // Between re-sorts the grid reaches the particles through its index list ([neighbors]).
     if (steps_ % opt_.sort_interval == 0) timed(times_.sort, [&] { grid_.reorder(p_); });
     const bool implicit = model_.implicit();
-    if (implicit && split_) mu_carry_ = carried_viscosity();
-    compute_rates();
-    if (implicit) add_lagged_viscous_acceleration();
+    rates_of_step_start();
     limit_ = next_time_step(p_, model_, control_);
     const Real dt = std::min(limit_.dt, t_max - t_);
     const bool wall_rho = model_.boundary == BoundaryMethod::dynamic;
@@ -126,9 +124,7 @@ class Simulation {
     const bool implicit = model_.implicit();
     if (!rates_carried_) {
       timed(times_.grid, [&] { grid_.bin(p_.x); });
-      if (implicit && split_) mu_carry_ = carried_viscosity();
-      compute_rates();
-      if (implicit) add_lagged_viscous_acceleration();
+      rates_of_step_start();
       rates_carried_ = true;
     }
     limit_ = next_time_step(p_, model_, control_);
@@ -291,6 +287,14 @@ class Simulation {
                                      : acoustic_limit(fluid_maxima(p_, model_), model_.h, control_);
     return 2 * control_.viscous_stability * control_.viscous * model_.h * model_.h * rho_implicit_ /
            dt_a;
+  }
+  /// The rates a step starts from: [the viscosity the explicit pass carries,] the evaluation,
+  /// [the implicit particles' lagged viscous acceleration].
+  void rates_of_step_start() {
+    const bool implicit = model_.implicit();
+    if (implicit && split_) mu_carry_ = carried_viscosity();
+    compute_rates();
+    if (implicit) add_lagged_viscous_acceleration();
   }
   /// The predictor's viscous term of the implicit particles: the viscous acceleration of the
   /// last solve (zero at the start), so that v* = v + dt/2 (a(n) + a_visc).
