@@ -24,7 +24,7 @@
 namespace {
 
 std::string scene_text(double dp, double h_over_dx, const std::string& kernel, bool sediment,
-                       int cells_per_support, int sort_interval, double cap,
+                       int cells_per_support, int sort_interval, double skin, double cap,
                        const std::string& viscous, const std::string& integrator) {
   // The sand bed: the bridge-scour sand (docs/bridge.md) with a lower viscosity cap, so that the
   // acoustic limit, not the viscous one, sets the step as in the water case.
@@ -69,6 +69,7 @@ viscous_integration = "{}"
 [neighbors]
 cells_per_support = {}
 sort_interval = {}
+skin = {}
 [phases.water]
 rho0 = 1000.0
 c0 = 45.0
@@ -84,7 +85,7 @@ max = [4.0, 3.0]
 open_top = true
 )",
                      -margin, -margin, 4 + margin, 3 + margin, dp, h_over_dx, kernel, integrator,
-                     viscous, cells_per_support, sort_interval, y0, y0 + 2.0) +
+                     viscous, cells_per_support, sort_interval, skin, y0, y0 + 2.0) +
          (sediment ? bed_text : "");
 }
 
@@ -94,7 +95,7 @@ int main(int argc, char** argv) {
   CLI::App app{"libsph benchmark: the water step on a 2D dam break"};
   double dp = 0.01, h_over_dx = 1.3;
   int threads = 0, steps = 0, warmup = 5, cells_per_support = 1, sort_interval = 1;
-  double sim_time = 0.1;
+  double sim_time = 0.1, skin = 0;
   bool sediment = false;
   double cap = 200.0;
   std::string viscous = "explicit";
@@ -125,13 +126,16 @@ int main(int argc, char** argv) {
   app.add_option("--sort-interval", sort_interval,
                  "[neighbors] sort_interval: Morton re-sort every S steps")
       ->check(CLI::Range(1, 1000));
+  app.add_option("--skin", skin,
+                 "[neighbors] skin: Verlet-list skin as a fraction of the support (0: off)")
+      ->check(CLI::Range(0.0, 1.0));
   app.add_flag("--json", json, "print one JSON object");
   CLI11_PARSE(app, argc, argv);
   if (threads > 0) omp_set_num_threads(threads);
 
   const auto cfg =
       sph::parse_scene_config(scene_text(dp, h_over_dx, kernel, sediment, cells_per_support,
-                                         sort_interval, cap, viscous, integrator),
+                                         sort_interval, skin, cap, viscous, integrator),
                               "sph_bench scene");
   return sph::with_kernel<2>(cfg.discretisation.kernel, cfg.h(), [&](const auto& W) {
     using K = std::decay_t<decltype(W)>;
@@ -139,6 +143,7 @@ int main(int argc, char** argv) {
     for (int k = 0; k < warmup; ++k) sim.step(cfg.time.end);
     const auto before = sim.pass_times();
     const long cg0 = sim.viscous_totals().iterations;
+    const long builds0 = sim.list_builds();
     const double t_sim0 = sim.time();
     const auto t0 = std::chrono::steady_clock::now();
     if (steps > 0)
@@ -168,6 +173,7 @@ int main(int argc, char** argv) {
           .set("h_over_dx", h_over_dx);
       o.set("kernel", kernel).set("threads", omp_get_max_threads());
       o.set("cells_per_support", cells_per_support).set("sort_interval", sort_interval);
+      o.set("skin", skin).set("list_builds", sim.list_builds() - builds0);
       o.set("particles", n).set("steps", static_cast<long>(steps));
       o.set("integrator", integrator)
           .set("force_evaluations_per_step", evals_per_step)
@@ -195,6 +201,10 @@ int main(int argc, char** argv) {
           sediment ? " over a sand bed" : "", dp, h_over_dx, kernel, omp_get_max_threads(),
           cells_per_support, sort_interval);
       fmt::print("  particles               {}\n", n);
+      if (skin > 0)
+        fmt::print("  Verlet list             skin {} support, {} builds ({:.1f} steps each)\n",
+                   skin, sim.list_builds() - builds0,
+                   steps / std::max(1.0, static_cast<double>(sim.list_builds() - builds0)));
       fmt::print(
           "  steps                   {} ({}, {} force evaluations each), {:.4f} s simulated\n",
           steps, integrator, evals_per_step, sim.time() - t_sim0);

@@ -48,7 +48,7 @@ function(sph_run_test script name)
     $<TARGET_FILE:sph_run> ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/${script})
   set_tests_properties("${name}" PROPERTIES LABELS cli ENVIRONMENT OMP_NUM_THREADS=1 TIMEOUT 120)
 endfunction()
-sph_run_test(test_restart "cli: restart: N steps + resume to M steps = M steps, byte for byte (water, sediment, gate + evolving h, leapfrog)")
+sph_run_test(test_restart "cli: restart: N steps + resume to M steps = M steps, byte for byte (water, sediment, gate + evolving h, leapfrog, Verlet list)")
 sph_run_test(test_kill "cli: kill: SIGKILL mid-checkpoint keeps the previous one, resume is byte-identical; SIGTERM checkpoints, exit 5")
 sph_run_test(test_failures "cli: numerical failures (NaN, dt collapse, wall moved, density, outside) exit 6 naming particle and step; jet removal keeps exact mass")
 add_test(NAME "cli: bridge_scour --resume continues every output byte for byte"

@@ -3,7 +3,8 @@
 # final checkpoint (byte for byte), the same timeseries.csv, the same snapshots and XDMF index,
 # for a water dam break (also with [neighbors] re-sorting every 7 steps on 5x5 cells), a saturated
 # sand bed (also with the implicit viscous solve) and Zech's dam break with evolving h and a gate
-# removed after the restart; the water dam break, Zech's and the implicit bed with the leapfrog.
+# removed after the restart; the water dam break, Zech's and the implicit bed with the leapfrog;
+# the water dam break and Zech's with a Verlet list.
 # Both stop with exit code 5 (--max-steps).
 source "$(dirname "$0")/sph_run_test.sh"
 
@@ -44,6 +45,14 @@ case_ implicit 60 120 bed_at_rest.toml --set time.output_interval=0.005 \
 # the step count and the checkpoint keeps the storage order, so the resume is still exact.
 case_ sort_interval 61 120 dam_break.toml --set discretisation.dx=0.02 \
   --set time.output_interval=0.005 --set neighbors.sort_interval=7 --set neighbors.cells_per_support=2
+# A Verlet list ([neighbors] skin): whether it is still valid, and the list itself, follow from
+# its reference state in the checkpoint (x_list, list_slot), so the resumed run reuses the list
+# the straight run has at step N (water), and rebuilds where it does (Zech's gate removal).
+case_ verlet_list 150 200 dam_break.toml --set discretisation.dx=0.02 \
+  --set time.output_interval=0.005 --set neighbors.skin=0.1
+case_ verlet_gate 70 110 zech_dambreak.toml --set discretisation.dx=0.02 \
+  --set time.start=-0.004 --set time.output_interval=0.004 --set neighbors.skin=0.2 \
+  --set numerics.integrator='"leapfrog"'
 case_ gate_evolving_h 10 60 zech_dambreak.toml --set discretisation.dx=0.02 \
   --set time.start=-0.004 --set discretisation.evolving_h=true --set time.output_interval=0.004
 # The leapfrog carries its rates and half-kicked state from step to step: the checkpoint holds

@@ -2,6 +2,9 @@
 // re-ordering keeps every registered field consistent; periodic images are found.
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <cmath>
+#include <limits>
+#include <numeric>
 #include <random>
 #include <set>
 #include <sph/neighbors/cell_grid.hpp>
@@ -245,4 +248,128 @@ TEST_CASE("finer cells (a 5x5 or 7x7 stencil) and unsorted storage find the same
       for (int k = 0; k < n; ++k) order_sorted[p.group[i]].push_back(p.group[nb.j[k]]);
     });
   CHECK(order_unsorted == order_sorted);
+}
+
+namespace {
+
+/// Each particle's neighbours by id, in the order the grid hands them over.
+std::vector<std::vector<std::int32_t>> neighbor_order(const CellGrid<2>& g, const Particles<2>& p) {
+  std::vector<std::vector<std::int32_t>> out(static_cast<std::size_t>(p.size()));
+  for (Index i = 0; i < p.size(); ++i)
+    g.for_each_neighbor(p.x, i, [&](Index j, const Vec2&, Real) {
+      out[static_cast<std::size_t>(i)].push_back(p.group[j]);
+    });
+  return out;
+}
+
+/// Moves every particle by a random displacement of length below `reach` [m].
+void jiggle(Particles<2>& p, Real reach, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<Real> angle(0, 2 * M_PI), len(0, reach);
+  for (auto& x : p.x) {
+    const Real a = angle(rng), l = len(rng);
+    x += l * Vec2(std::cos(a), std::sin(a));
+  }
+}
+
+}  // namespace
+
+TEST_CASE("a Verlet list finds the brute-force neighbours until a particle has moved half its skin",
+          "[grid]") {
+  const Vec2 lo(0, 0), hi(1.0, 0.6);
+  const Real R = 0.045, skin = 0.2 * R;
+  for (int k : {1, 2}) {
+    INFO("cells_per_support " << k);
+    Particles<2> p;
+    random_particles(p, 1500, lo, hi, 42);
+    p.enable_neighbor_list();
+    CellGrid<2> g(lo, hi, R, false, k, skin);
+    REQUIRE(g.uses_list());
+    CHECK(g.cell_size(0) == Approx((R + skin) / k));
+    g.update(p);
+    CHECK(g.list_valid(p));
+    const auto expected = brute_force(p, R);
+    CHECK(from_grid(g, p, R) == expected);
+    // Candidates within R + skin: about (1 + 0.2)^2 = 1.44 per neighbour, against the 3x3
+    // stencil's 9 (2R)^2 / (pi R^2) = 2.9.
+    const Real per_neighbor = Real(g.list_entries()) / Real(expected.size());
+    CHECK(per_neighbor > 1.2);
+    CHECK(per_neighbor < 1.7);
+    // Every particle moved by less than skin / 2: the list still holds, and is exact.
+    jiggle(p, Real(0.499) * skin, 3);
+    CHECK(g.list_valid(p));
+    const auto moved = brute_force(p, R);
+    CHECK(moved != expected);  // the moves changed the pairs, so the check below has teeth
+    CHECK(from_grid(g, p, R) == moved);
+    int max_batches = 0;
+    check_batches_match(g, p, &max_batches);
+    // One particle a little beyond skin / 2: stale; a refresh re-sorts and gathers again.
+    p.x[100] = p.x_list[100] + Vec2(Real(0.51) * skin, 0);
+    CHECK_FALSE(g.list_valid(p));
+    CHECK(g.refresh_list(p, true));
+    CHECK(g.sorted());
+    CHECK(g.list_valid(p));
+    CHECK_FALSE(g.refresh_list(p, true));  // nothing moved since
+    CHECK(from_grid(g, p, R) == brute_force(p, R));
+  }
+}
+
+TEST_CASE("a Verlet list goes stale when particles are added, removed or re-ordered", "[grid]") {
+  const Vec2 lo(0, 0), hi(1.0, 0.6);
+  const Real R = 0.045;
+  Particles<2> p;
+  random_particles(p, 800, lo, hi, 5);
+  p.enable_neighbor_list();
+  CellGrid<2> g(lo, hi, R, false, 1, 0.1 * R);
+  g.update(p);
+  REQUIRE(g.list_valid(p));
+  p.push_back(Vec2(0.5, 0.3), Vec2::Zero(), 1000, 1, 0, Kind::fluid, 9999);
+  CHECK_FALSE(g.list_valid(p));
+  g.refresh_list(p, false);
+  CHECK(g.list_valid(p));
+  CHECK(from_grid(g, p, R) == brute_force(p, R));
+  // Removing only the last particle leaves every other index as it was: still stale.
+  const Index last = p.size() - 1;
+  p.erase_if([&](Index i) { return i == last; });
+  CHECK_FALSE(g.list_valid(p));
+  g.refresh_list(p, true);
+  CHECK(g.list_valid(p));
+  // A permutation from outside the grid (here: reversing the storage).
+  std::vector<Index> reversed(static_cast<std::size_t>(p.size()));
+  std::iota(reversed.rbegin(), reversed.rend(), Index(0));
+  p.permute(reversed);
+  CHECK_FALSE(g.list_valid(p));
+  // A NaN position counts as moved.
+  g.refresh_list(p, true);
+  p.x[7][1] = std::numeric_limits<Real>::quiet_NaN();
+  CHECK_FALSE(g.list_valid(p));
+}
+
+TEST_CASE("a restart gathers the same Verlet list from the saved reference state", "[grid]") {
+  for (bool periodic : {false, true}) {
+    INFO("periodic " << periodic);
+    const Vec2 lo(0, 0), hi(0.5, 0.3);
+    const Real R = 0.06, skin = 0.15 * R;
+    Particles<2> p;
+    random_particles(p, 600, lo, hi, 11);
+    p.enable_neighbor_list();
+    CellGrid<2> g(lo, hi, R, periodic, 1, skin);
+    g.update(p);
+    // The state moves on (the list stays valid), then is "saved" into q and restored into a
+    // fresh grid, whose binning of the saved positions is not the run's.
+    jiggle(p, Real(0.45) * skin, 8);
+    if (periodic) CHECK(from_grid(g, p, R, 0.5) == brute_force(p, R, 0.5));
+    Particles<2> q;
+    q.enable_neighbor_list();
+    for (Index i = 0; i < p.size(); ++i)
+      q.push_back(p.x[i], p.v[i], p.rho[i], p.m[i], p.phase[i], p.kind[i], p.group[i]);
+    q.x_list = p.x_list;
+    q.list_slot = p.list_slot;
+    CellGrid<2> fresh(lo, hi, R, periodic, 1, skin);
+    fresh.bin(q.x);  // binned at the current positions, not at the list's reference positions
+    fresh.restore_list(q);
+    CHECK(fresh.list_valid(q));
+    CHECK(fresh.list_entries() == g.list_entries());
+    CHECK(neighbor_order(fresh, q) == neighbor_order(g, p));
+  }
 }

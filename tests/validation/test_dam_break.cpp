@@ -116,3 +116,22 @@ TEST_CASE("dam-break surge front: the leapfrog integrator keeps the symplectic f
              worst, worst * 250);
   CHECK(worst < 0.004);  // dx / 10 = 1 mm
 }
+
+TEST_CASE("dam-break surge front: a Verlet list leaves the front as it is",
+          "[validation][dam_break][neighbors]") {
+  // The same neighbour sets, summed in the order of the list's last gather: the front may move
+  // only by round-off grown over the run (measured: 1.3e-14 a, 3e-12 mm), so the bound of
+  // 1e-8 a (2.5 nm) leaves six orders for other compilers and flags and is still five below
+  // dx (docs/performance.md, "Accuracy effect of speed options").
+  const Curve mm = read_curve("lethe_martin_moyce_n2eq2.txt");
+  const Curve ko = read_curve("pysph_ko_data.txt");
+  const auto Zc = surge_fronts({}, mm, ko);
+  const auto Zv = surge_fronts({"neighbors.skin=0.2"}, mm, ko);
+  REQUIRE(Zv.exact.size() == Zc.exact.size());
+  Real worst = 0;
+  for (std::size_t k = 0; k < Zv.exact.size(); ++k)
+    worst = std::max(worst, std::abs(Zv.exact[k] - Zc.exact[k]));
+  fmt::print("dam break: Verlet list against cell grid front, worst |dZ| = {:.3g} ({:.3g} mm)\n",
+             worst, worst * 250);
+  CHECK(worst < 1e-8);
+}

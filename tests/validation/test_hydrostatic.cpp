@@ -142,18 +142,23 @@ TEST_CASE("hydrostatic tank with dynamic boundary particles holds the water",
 
 TEST_CASE("hydrostatic tank: the [neighbors] speed options leave the pressure as it is",
           "[validation][hydrostatic]") {
-  // Cells of half a support (5x5 stencil) and a re-sort every 10 steps sum the same pairs in
-  // another order: the pressure errors against rho0 g (H - y) agree with the default to round-off
-  // grown over the ~1,700 steps of the settling (1e-6 of the 3% criterion and below).
+  // Cells of half a support (5x5 stencil) and a re-sort every 10 steps, or a Verlet list, sum
+  // the same pairs in another order: the pressure errors against rho0 g (H - y) agree with the
+  // default to round-off grown over the ~1,700 steps of the settling (1e-6 of the 3% criterion
+  // and below).
   const auto run = [](const std::string& extra) {
     const auto cfg = hydrostatic_scene("adami", "wendland_c2", extra);
     return settle_tank(cfg, WendlandC2<2>(cfg.h()));
   };
   const auto base = run("");
-  const auto fast = run("[neighbors]\ncells_per_support = 2\nsort_interval = 10");
-  CHECK(fast.mass_exact);
-  CHECK(fast.crossed == 0);
-  CHECK(fast.worst_layer < 0.03);
-  CHECK(std::abs(fast.worst_layer - base.worst_layer) < 1e-8);
-  CHECK(std::abs(fast.rms_particle - base.rms_particle) < 1e-8);
+  for (const char* extra :
+       {"[neighbors]\ncells_per_support = 2\nsort_interval = 10", "[neighbors]\nskin = 0.2"}) {
+    INFO(extra);
+    const auto fast = run(extra);
+    CHECK(fast.mass_exact);
+    CHECK(fast.crossed == 0);
+    CHECK(fast.worst_layer < 0.03);
+    CHECK(std::abs(fast.worst_layer - base.worst_layer) < 1e-8);
+    CHECK(std::abs(fast.rms_particle - base.rms_particle) < 1e-8);
+  }
 }

@@ -2,7 +2,7 @@
 // bit-identical particle states (gather loops, no atomics, deterministic sort): the dam break
 // with both viscosity operators, and sediment scenes (a saturated sand bed with its pore-pressure
 // columns, Zech's dam break over sand with evolving h and a gate, both also with the implicit
-// viscous solve), there over every registered field.
+// viscous solve, the leapfrog, a Verlet list), there over every registered field.
 #include <omp.h>
 
 #include <catch2/catch.hpp>
@@ -94,6 +94,9 @@ TEST_CASE("1 and 2 threads give identical sediment states in every field",
       {"zech_dambreak.toml",
        {"discretisation.dx=0.02", "time.start=-0.004", "discretisation.evolving_h=true",
         "numerics.integrator=\"leapfrog\"", "numerics.viscous_integration=\"implicit_excess\""}},
+      // A Verlet list (its reference state is fields too), through the gate's removal.
+      {"zech_dambreak.toml",
+       {"discretisation.dx=0.02", "time.start=-0.004", "neighbors.skin=0.15"}},
   };
   for (const auto& c : cases) {
     const auto cfg = load_scene_config(dir + c.file, c.sets);

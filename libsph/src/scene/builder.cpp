@@ -83,6 +83,7 @@ SimulationOptions<2> simulation_options(const SceneConfig& cfg) {
   o.periodic_x = cfg.domain.periodic_x;
   o.cells_per_support = cfg.neighbors.cells_per_support;
   o.sort_interval = cfg.neighbors.sort_interval;
+  o.skin = cfg.neighbors.skin;
   o.start_time = cfg.time.start;
   o.step.fixed = cfg.numerics.time_step == TimeStepMode::fixed;
   o.step.dt_fixed = cfg.numerics.dt;

@@ -7,6 +7,16 @@
 /// neighbours (within a cell in the storage order of the last sort), so a re-sort every few steps
 /// changes results at round-off level only.
 /// for_each_neighbor is the only way physics sees neighbours. Optional periodicity in x.
+///
+/// With a skin (> 0) the grid also keeps a Verlet list: for every particle the candidates within
+/// support + skin, gathered once from the cells (cells sized for support + skin) and reused,
+/// filtered at the support with the current positions, until a particle has moved more than
+/// skin / 2 since the list was built or the particle set has changed (list_valid). Any pair
+/// closer than the support now was closer than support + skin then, so the neighbour sets are
+/// exact. The list's validity is particle state (Particles::x_list, list_slot: persistent and
+/// checkpointed), so a restart rebuilds the same list (restore_list).
+#include <omp.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -42,17 +52,21 @@ class CellGrid {
  public:
   /// Cells of support / cells_per_support (a (2 cells_per_support + 1)^D stencil) cover [lo, hi];
   /// particles outside are binned into the edge cells (still correct, slower).
+  /// skin [m] > 0 keeps a Verlet list of the candidates within support + skin (see above).
   CellGrid(const Vec<D>& lo, const Vec<D>& hi, Real support, bool periodic_x = false,
-           int cells_per_support = 1)
+           int cells_per_support = 1, Real skin = 0)
       : lo_(lo),
         support_(support),
         support2_(support * support),
+        skin_(skin),
+        list_radius2_((support + skin) * (support + skin)),
         periodic_(periodic_x),
         reach_(cells_per_support) {
     if (!(support > 0)) throw std::invalid_argument("CellGrid: support radius must be > 0");
     if (cells_per_support < 1 || cells_per_support > 3)
       throw std::invalid_argument("CellGrid: cells_per_support must be 1, 2 or 3");
-    const Real cell = support / cells_per_support;
+    if (!(skin >= 0)) throw std::invalid_argument("CellGrid: skin must be >= 0");
+    const Real cell = (support + skin) / cells_per_support;
     Index total = 1;
     for (int d = 0; d < D; ++d) {
       const Real len = hi[d] - lo[d];
@@ -79,11 +93,70 @@ class CellGrid {
     start_.assign(total + 1, 0);
   }
 
-  /// Bins, Morton-sorts (permuting every registered field of p) and builds the cell ranges.
+  /// Bins, Morton-sorts (permuting every registered field of p) and builds the cell ranges
+  /// [and the Verlet list].
   void update(Particles<D>& p) {
     bin(p.x);
     reorder(p);
+    if (uses_list()) build_list(p);
   }
+
+  /// Whether this grid keeps a Verlet list (skin > 0).
+  bool uses_list() const noexcept { return skin_ > 0; }
+  Real skin() const noexcept { return skin_; }
+
+  /// Whether the Verlet list still holds every neighbour of p: the same particles in the same
+  /// storage order as at its build (list_slot[k] == k, the count unchanged) and none moved by
+  /// skin / 2 or more since (a NaN position counts as moved).
+  bool list_valid(const Particles<D>& p) const {
+    if (!uses_list() || !list_built_ || p.size() != list_n_ || !p.has_neighbor_list()) return false;
+    const Index n = p.size();
+    const Real limit2 = Real(0.25) * skin_ * skin_;
+    int bad = 0;
+#pragma omp parallel for schedule(static) reduction(| : bad)
+    for (Index k = 0; k < n; ++k) {
+      const Real d2 = (p.x[k] - p.x_list[k]).squaredNorm();
+      bad |= static_cast<int>(p.list_slot[k] != k) | static_cast<int>(!(d2 < limit2));
+    }
+    return bad == 0;
+  }
+
+  /// Makes the Verlet list valid for p: when it is not, bins, re-sorts when `sort` (permuting
+  /// every registered field) and rebuilds it. Returns whether it rebuilt.
+  bool refresh_list(Particles<D>& p, bool sort) {
+    if (list_valid(p)) return false;
+    bin(p.x);
+    if (sort) reorder(p);
+    build_list(p);
+    return true;
+  }
+
+  /// Builds the Verlet list of p.x from the cells of the last bin() (or update()) of p.x, and
+  /// records its reference state in p (x_list = x, list_slot[k] = k).
+  void build_list(Particles<D>& p) {
+    if (!p.has_neighbor_list())
+      throw std::logic_error("CellGrid::build_list: the particles have no neighbour-list fields");
+    gather_list(p.x);
+    p.x_list = p.x;
+    p.list_slot.resize(static_cast<std::size_t>(p.size()));
+    std::iota(p.list_slot.begin(), p.list_slot.end(), Index(0));
+  }
+
+  /// Restart: the list of the restored reference state. If every particle is where the list of
+  /// the saved run was built for (list_slot[k] == k), the same list is gathered again from its
+  /// reference positions x_list; otherwise the saved run would have rebuilt it at its next
+  /// refresh, and so will this one.
+  void restore_list(const Particles<D>& p) {
+    list_built_ = false;
+    if (!uses_list() || !p.has_neighbor_list() || p.size() == 0) return;
+    for (Index k = 0; k < p.size(); ++k)
+      if (p.list_slot[k] != k) return;
+    bin(p.x_list);
+    gather_list(p.x_list);
+  }
+
+  /// Entries of the Verlet list (candidates within support + skin), 0 without one.
+  std::size_t list_entries() const noexcept { return list_built_ ? list_j_.size() : 0; }
 
   /// Whether the storage order is the cell order of the last bin() (reorder() since).
   bool sorted() const noexcept { return sorted_; }
@@ -106,6 +179,7 @@ class CellGrid {
     fill_.assign(start_.begin(), start_.end() - 1);
     for (Index i = 0; i < n; ++i) order_[fill_[key_[i]]++] = i;
     sorted_ = false;
+    list_built_ = false;  // until build_list() gathers it from these cells
   }
 
   /// Applies the order computed by bin() to every registered field of p.
@@ -117,12 +191,24 @@ class CellGrid {
     for (Index k = 0; k < n; ++k) sorted_cell_[k] = cell_[order_[k]];
     cell_.swap(sorted_cell_);
     sorted_ = true;
+    list_built_ = false;  // its indices are of the old order
   }
 
   /// Calls f(j, x_ij, r) for every j != i with r = |x_i - x_j| < support (x_ij = x_i - x_j,
   /// minimum image across a periodic x boundary). Neighbour order is deterministic.
   template <class F>
   SPH_INLINE void for_each_neighbor(const std::vector<Vec<D>>& x, Index i, F&& f) const {
+    if (list_built_) {
+      const Index first = list_off_[i], end = list_off_[i + 1];
+      for (Index k = first; k < end; ++k) {
+        const Index j = list_j_[k];
+        Vec<D> xij = x[i] - x[j];
+        if (periodic_) xij[0] += list_shift_[k];
+        const Real r2 = xij.squaredNorm();
+        if (r2 < support2_) f(j, xij, std::sqrt(r2));
+      }
+      return;
+    }
     for_each_stencil_cell(i, [&](Index first, Index end, Real shift) SPH_INLINE {
       // x_i - (x_j - shift): the shift is applied once per cell, never as a partial write of
       // x_ij inside the loop (that stalls store forwarding on every candidate).
@@ -146,6 +232,35 @@ class CellGrid {
                                           NeighborBatch<D>& b, F&& f) const {
     static_assert(D == 2, "the batched gather is 2D");
     int n = 0;
+    if (list_built_) {  // the Verlet list: its entries filtered at the support
+      const auto from_list = [&]<bool Periodic>() SPH_INLINE {
+        const Real x0 = x[i][0], x1 = x[i][1];
+        const Index end = list_off_[i + 1];
+        for (Index k = list_off_[i]; k < end;) {
+          const Index stop = std::min<Index>(end, k + (NeighborBatch<D>::capacity - n));
+          for (; k < stop; ++k) {
+            const Index j = list_j_[k];
+            const Real d0 = (Periodic ? x0 + list_shift_[k] : x0) - x[j][0], d1 = x1 - x[j][1];
+            const Real r2 = d0 * d0 + d1 * d1;
+            b.dx[0][n] = d0;
+            b.dx[1][n] = d1;
+            b.r2[n] = r2;
+            b.j[n] = j;
+            n += static_cast<int>(r2 < support2_);
+          }
+          if (n == NeighborBatch<D>::capacity) {
+            f(b, n);
+            n = 0;
+          }
+        }
+      };
+      if (periodic_)
+        from_list.template operator()<true>();
+      else
+        from_list.template operator()<false>();
+      finish_batch(i, b, n, f);
+      return;
+    }
     // One candidate loop for the sorted storage (j = k) and one through the index list.
     const auto gather = [&]<bool Sorted>(Index first, Index end, Real shift) SPH_INLINE {
       const Real x0 = x[i][0] + shift, x1 = x[i][1];
@@ -173,15 +288,7 @@ class CellGrid {
       else
         gather.template operator()<false>(first, end, shift);
     });
-    if (n > 0) {
-      for (int k = n; k < NeighborBatch<D>::padded(n); ++k) {
-        b.dx[0][k] = 0;
-        b.dx[1][k] = 0;
-        b.r2[k] = 0;
-        b.j[k] = i;
-      }
-      f(b, n);
-    }
+    finish_batch(i, b, n, f);
   }
 
   Index cell_count() const noexcept { return static_cast<Index>(rank_.size()); }
@@ -195,6 +302,78 @@ class CellGrid {
 
  private:
   static_assert(D == 2 || D == 3, "CellGrid supports 2D and 3D");
+
+  /// Hands over the last, partly filled batch padded with i itself at x_ij = 0.
+  template <class F>
+  SPH_INLINE static void finish_batch(Index i, NeighborBatch<D>& b, int n, F&& f) {
+    if (n == 0) return;
+    for (int k = n; k < NeighborBatch<D>::padded(n); ++k) {
+      for (int d = 0; d < D; ++d) b.dx[d][k] = 0;
+      b.r2[k] = 0;
+      b.j[k] = i;
+    }
+    f(b, n);
+  }
+
+  /// The Verlet list of the positions `pos` binned last: for each particle, in the stencil's
+  /// order, every j != i closer than support + skin (minimum image, shift per entry). One pass:
+  /// each thread gathers a fixed block of particles into its own buffer (branch-free, as
+  /// for_each_neighbor_batch), and the blocks are copied into the list in particle order, so the
+  /// list does not depend on the thread count. The buffers only grow, from build to build.
+  void gather_list(const std::vector<Vec<D>>& pos) {
+    const Index n = static_cast<Index>(pos.size());
+    list_off_.resize(static_cast<std::size_t>(n) + 1);
+    list_off_[0] = 0;
+    int threads = 1;
+#pragma omp parallel
+    {
+#pragma omp single
+      {
+        threads = omp_get_num_threads();
+        if (static_cast<int>(part_.size()) < threads)
+          part_.resize(static_cast<std::size_t>(threads));
+      }
+      const int t = omp_get_thread_num();
+      const Index lo = static_cast<Index>(std::int64_t(n) * t / threads);
+      const Index hi = static_cast<Index>(std::int64_t(n) * (t + 1) / threads);
+      Part& part = part_[static_cast<std::size_t>(t)];
+      std::size_t len = 0;
+      for (Index i = lo; i < hi; ++i) {
+        const std::size_t before = len;
+        for_each_stencil_cell(i, [&](Index first, Index end, Real shift) SPH_INLINE {
+          const std::size_t room = len + static_cast<std::size_t>(end - first);
+          if (room > part.j.size()) {
+            part.j.resize(std::max(room, 2 * part.j.size()));
+            if (periodic_) part.shift.resize(part.j.size());
+          }
+          const Real x0 = pos[i][0] + shift;
+          for (Index k = first; k < end; ++k) {
+            const Index j = sorted_ ? k : order_[k];
+            Real r2 = (x0 - pos[j][0]) * (x0 - pos[j][0]);
+            for (int d = 1; d < D; ++d) r2 += (pos[i][d] - pos[j][d]) * (pos[i][d] - pos[j][d]);
+            part.j[len] = j;
+            if (periodic_) part.shift[len] = shift;
+            len += static_cast<std::size_t>(r2 < list_radius2_) & static_cast<std::size_t>(j != i);
+          }
+        });
+        list_off_[i + 1] = static_cast<Index>(len - before);
+      }
+      part.used = len;
+    }
+    for (Index i = 0; i < n; ++i) list_off_[i + 1] += list_off_[i];
+    list_j_.resize(static_cast<std::size_t>(list_off_[n]));
+    list_shift_.resize(periodic_ ? list_j_.size() : 0);
+#pragma omp parallel for schedule(static)
+    for (int t = 0; t < threads; ++t) {
+      const Index lo = static_cast<Index>(std::int64_t(n) * t / threads);
+      const Part& part = part_[static_cast<std::size_t>(t)];
+      std::copy_n(part.j.begin(), part.used, list_j_.begin() + list_off_[lo]);
+      if (periodic_)
+        std::copy_n(part.shift.begin(), part.used, list_shift_.begin() + list_off_[lo]);
+    }
+    list_n_ = n;
+    list_built_ = true;
+  }
 
   std::array<int, D> coords(Index c) const noexcept {
     std::array<int, D> a{};
@@ -277,13 +456,25 @@ class CellGrid {
   Vec<D> lo_;
   std::array<int, D> n_{};
   std::array<Real, D> cs_{}, inv_cs_{};
-  Real support_, support2_, period_ = 0;
+  Real support_, support2_, skin_, list_radius2_, period_ = 0;
   bool periodic_;
   int reach_;                 // stencil half-width in cells
   bool sorted_ = false;       // storage in the order of the last bin()
   std::vector<Index> rank_;   // linear cell -> Morton rank
   std::vector<Index> start_;  // Morton rank -> first particle; size cells + 1
   std::vector<Index> cell_, key_, order_, fill_, sorted_cell_;
+  // The Verlet list (skin > 0): particle i's candidates are list_j_[list_off_[i] ...
+  // list_off_[i + 1]), with the periodic image shift of each in list_shift_.
+  bool list_built_ = false;
+  Index list_n_ = 0;
+  std::vector<Index> list_off_, list_j_;
+  std::vector<Real> list_shift_;
+  struct Part {  // one thread's block of the list while it is gathered
+    std::vector<Index> j;
+    std::vector<Real> shift;
+    std::size_t used = 0;
+  };
+  std::vector<Part> part_;
 };
 
 }  // namespace sph

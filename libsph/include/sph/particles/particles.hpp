@@ -44,6 +44,11 @@ class Particles {
   /// Viscous acceleration of the last implicit viscous solve [m/s^2] (implicit viscosity): the
   /// predictor's viscous term and the solver's warm start, so it is state (persistent).
   std::vector<Vec<D>> a_visc;
+  /// The Verlet list's reference state (CellGrid with a skin): each particle's position when the
+  /// list was built [m], and its storage index then (-1 for a particle appended since). Persistent
+  /// and checkpointed, so that whether the list is still valid is particle state.
+  std::vector<Vec<D>> x_list;
+  std::vector<Index> list_slot;
 
   Particles() {
     reg_.add("x", x, FieldRole::persistent, true);
@@ -109,6 +114,16 @@ class Particles {
     xref_on_ = true;
   }
   bool has_reference_position() const noexcept { return xref_on_; }
+  /// The Verlet list's reference fields (not written to snapshots); the grid fills them.
+  void enable_neighbor_list() {
+    if (list_on_) return;
+    reg_.add("x_list", x_list, FieldRole::persistent, false);
+    reg_.add("list_slot", list_slot, FieldRole::persistent, false);
+    x_list.resize(size(), Vec<D>::Zero());
+    list_slot.assign(size(), -1);
+    list_on_ = true;
+  }
+  bool has_neighbor_list() const noexcept { return list_on_; }
   /// Implicit viscosity: the viscous acceleration of the last solve, zero at the start.
   void enable_implicit_viscosity() {
     if (avisc_on_) return;
@@ -147,6 +162,10 @@ class Particles {
     }
     if (xref_on_) x_ref.push_back(xi);
     if (avisc_on_) a_visc.push_back(Vec<D>::Zero());
+    if (list_on_) {
+      x_list.push_back(xi);
+      list_slot.push_back(-1);  // not in the list: the next refresh rebuilds it
+    }
     resize_scratch();
   }
 
@@ -169,6 +188,8 @@ class Particles {
       if (!remove(i)) keep_.push_back(i);
     const Index removed = n - static_cast<Index>(keep_.size());
     reg_.permute(keep_);  // persistent fields shrink to keep_.size()
+    // The Verlet list's indices are of the old storage: invalid even if only the last went.
+    if (list_on_ && !list_slot.empty()) list_slot.front() = -1;
     resize_scratch();
     return removed;
   }
@@ -206,7 +227,7 @@ class Particles {
   FieldRegistry reg_;
   std::vector<Index> keep_;  // erase_if's kept indices
   bool tau_on_ = false, vw_on_ = false, eta_on_ = false, peff_on_ = false, h_on_ = false,
-       xref_on_ = false, avisc_on_ = false, carried_on_ = false;
+       xref_on_ = false, avisc_on_ = false, carried_on_ = false, list_on_ = false;
 };
 
 }  // namespace sph

@@ -43,9 +43,8 @@ class Simulation {
         W_(kernel),
         open_(opt_.open_boundaries, opt_.domain_min[0], opt_.domain_max[0], model_.dx,
               model_.eos.size()),
-        grid_(grid_min(opt_, open_), grid_max(opt_, open_),
-              kernel.support() * (model_.evolving_h ? Model<D>::h_ratio_max : 1), opt_.periodic_x,
-              opt_.cells_per_support),
+        grid_(grid_min(opt_, open_), grid_max(opt_, open_), grid_support(kernel, model_),
+              opt_.periodic_x, opt_.cells_per_support, opt_.skin * grid_support(kernel, model_)),
         t_(opt_.start_time) {
     static_assert(D == 2, "scenes are 2D");
     if (std::abs(kernel.h - model_.h) > 1e-12 * model_.h)
@@ -54,6 +53,7 @@ class Simulation {
           " m does not match the model's h = " + std::to_string(model_.h) + " m");
     enable_model_fields(model_, p_);
     if (leapfrog()) p_.enable_carried_rates();
+    if (opt_.skin > 0) p_.enable_neighbor_list();
     if (model_.saturated_sediment())
       pore_ = PorePressureColumns<D>(opt_.domain_min[0], opt_.domain_max[0], model_.dx, model_.h);
     fill(p_, static_cast<const Model<D>&>(model_));
@@ -87,9 +87,7 @@ class Simulation {
   /// One symplectic step; dt from the rates at the start of the step, clipped to `t_max`.
   void symplectic_step(Real t_max) {
     remove_due_gates();
-    timed(times_.grid, [&] { grid_.bin(p_.x); });
-    // Between re-sorts the grid reaches the particles through its index list ([neighbors]).
-    if (steps_ % opt_.sort_interval == 0) timed(times_.sort, [&] { grid_.reorder(p_); });
+    prepare_neighbors(true);
     const bool implicit = model_.implicit();
     rates_of_step_start();
     limit_ = next_time_step(p_, model_, control_);
@@ -100,6 +98,8 @@ class Simulation {
       predict(p_, dt / 2, wall_rho);
       wrap();
     });
+    // The cell grid keeps the bins of the step's start; a Verlet list must hold for x^(n+1/2).
+    if (grid_.uses_list()) prepare_neighbors(false);
     compute_rates();
     if (implicit) timed(times_.viscous_solve, [&] { solve_viscous(dt); });
     timed(times_.integrate, [&] {
@@ -123,7 +123,7 @@ class Simulation {
     remove_due_gates();
     const bool implicit = model_.implicit();
     if (!rates_carried_) {
-      timed(times_.grid, [&] { grid_.bin(p_.x); });
+      prepare_neighbors(false);
       rates_of_step_start();
       rates_carried_ = true;
     }
@@ -134,8 +134,7 @@ class Simulation {
       kick_drift(p_, dt, wall_rho);
       wrap();
     });
-    timed(times_.grid, [&] { grid_.bin(p_.x); });
-    if (steps_ % opt_.sort_interval == 0) timed(times_.sort, [&] { grid_.reorder(p_); });
+    prepare_neighbors(true);
     if (implicit && split_) mu_carry_ = carried_viscosity();
     compute_rates();
     if (implicit)
@@ -231,7 +230,11 @@ class Simulation {
     gate_removed_ = std::move(gates);
     // The leapfrog's rates of the saved state are restored with the particles.
     rates_carried_ = leapfrog() && steps > 0;
+    // The Verlet list the saved run had, from the restored reference state.
+    if (grid_.uses_list()) grid_.restore_list(p_);
   }
+  /// How often the Verlet list was (re)built ([neighbors] skin > 0; 0 without one).
+  long list_builds() const noexcept { return list_builds_; }
   bool leapfrog() const noexcept { return opt_.integrator == Integrator::leapfrog; }
   /// Pair interactions (i, j) with r < support in the current configuration (diagnostic, slow).
   long count_pairs() const {
@@ -265,6 +268,32 @@ class Simulation {
     dt_ = dt;
     ++steps_;
     open_.update(p_, model_.eos, -model_.gravity[1], t_, dt);
+    // A Verlet list stays exact for the end state too (diagnostics read it between steps).
+    if (grid_.uses_list()) prepare_neighbors(true);
+  }
+  /// The support the grid searches [m]: the kernel's, or its largest with an evolving h.
+  static Real grid_support(const K& kernel, const Model<D>& model) {
+    return kernel.support() * (model.evolving_h ? Model<D>::h_ratio_max : 1);
+  }
+  /// Makes the neighbour search exact for the positions now. The cell grid bins them, and
+  /// re-sorts the storage when `may_sort` and [neighbors] sort_interval says so; a Verlet list
+  /// ([neighbors] skin) is rebuilt only once it has gone stale, re-sorting when `may_sort`
+  /// (never between a step's save of its start state and its corrector).
+  void prepare_neighbors(bool may_sort) {
+    if (!grid_.uses_list()) {
+      timed(times_.grid, [&] { grid_.bin(p_.x); });
+      // Between re-sorts the grid reaches the particles through its index list ([neighbors]).
+      if (may_sort && steps_ % opt_.sort_interval == 0)
+        timed(times_.sort, [&] { grid_.reorder(p_); });
+      return;
+    }
+    bool valid = false;
+    timed(times_.grid, [&] { valid = grid_.list_valid(p_); });
+    if (valid) return;
+    timed(times_.grid, [&] { grid_.bin(p_.x); });
+    if (may_sort) timed(times_.sort, [&] { grid_.reorder(p_); });
+    timed(times_.grid, [&] { grid_.build_list(p_); });
+    ++list_builds_;
   }
   void wrap() {
     if (opt_.periodic_x) wrap_periodic_x(p_, opt_.domain_min[0], grid_.period_x());
@@ -355,6 +384,7 @@ class Simulation {
   bool split_ = false;          ///< viscous_integration = "implicit_excess"
   Real mu_carry_ = 0;           ///< [Pa s] see carried_viscosity
   bool rates_carried_ = false;  ///< leapfrog: p.a and p.drho hold the rates of the current state
+  long list_builds_ = 0;        ///< Verlet list (re)builds after the constructor's
   Real rho_implicit_ = std::numeric_limits<Real>::infinity();  ///< lightest implicit rho0
 };
 

@@ -25,7 +25,9 @@ struct SimulationOptions {
   bool periodic_x = false;    ///< wrap particles and neighbours across x
   int cells_per_support = 1;  ///< neighbour cells per kernel support, [1, 3]
   int sort_interval = 1;      ///< [steps] between Morton re-sorts of the storage
-  Real start_time = 0;        ///< [s]
+  /// [-] Verlet-list skin as a fraction of the kernel support (0: the cell grid every step).
+  Real skin = 0;
+  Real start_time = 0;                             ///< [s]
   Integrator integrator = Integrator::symplectic;  ///< two evaluations per step, or leapfrog's one
   TimeStepControl step;                            ///< fixed or adaptive dt and its factors
   ImplicitViscosityControl implicit;  ///< the implicit viscous solve (model.implicit_viscous)
