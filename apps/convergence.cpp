@@ -254,31 +254,30 @@ std::vector<Run> make_runs(const CaseDef& c, const Options& opt, const std::vect
   }
   // One run per knob value other than the scene's, in folder knob_FOLDER_VALUE_dp_DP.
   const auto knob = [&](const char* name, const char* folder, const std::string& value,
-                        std::string set) {
-    Run r;
-    r.knob = name;
-    r.value = value;
-    r.dp = kdp;
+                        std::vector<std::string> sets) {
+    Run r{.knob = name, .value = value, .dp = kdp};
     r.folder = fmt::format("knob_{}_{}_dp_{}", folder, value, shortest(kdp));
-    add(r, {std::move(set)});
+    add(r, std::move(sets));
   };
   for (const char* k : kKernels)
     if (cfg.discretisation.kernel != k)
-      knob("kernel", "kernel", k, fmt::format("discretisation.kernel=\"{}\"", k));
+      knob("kernel", "kernel", k, {fmt::format("discretisation.kernel=\"{}\"", k)});
   for (double cfl : kCfls)
     if (std::abs(cfl - cfg.numerics.cfl) >= 1e-12)
-      knob("cfl", "cfl", shortest(cfl), "numerics.cfl=" + shortest(cfl));
-  // The neighbour-search knobs of [neighbors]: speed only, the same pairs in another order.
+      knob("cfl", "cfl", shortest(cfl), {"numerics.cfl=" + shortest(cfl)});
+  // The neighbour-search knobs of [neighbors]: speed only, the same pairs in another order (the
+  // re-sort interval is the cell grid's, without the Verlet list, as is the skin = 0 row).
   if (kCellsPerSupport != cfg.neighbors.cells_per_support)
     knob("cells_per_support", "cells", std::to_string(kCellsPerSupport),
-         fmt::format("neighbors.cells_per_support={}", kCellsPerSupport));
+         {fmt::format("neighbors.cells_per_support={}", kCellsPerSupport)});
   if (kSortInterval != cfg.neighbors.sort_interval)
     knob("sort_interval", "sort", std::to_string(kSortInterval),
-         fmt::format("neighbors.sort_interval={}", kSortInterval));
+         {fmt::format("neighbors.sort_interval={}", kSortInterval), "neighbors.skin=0"});
+  if (cfg.neighbors.skin > 0) knob("skin", "skin", "0", {"neighbors.skin=0"});
   // The integrator: the leapfrog's one force evaluation per step against the symplectic two.
   for (const char* it : kIntegrators)
     if (sph::to_string(cfg.numerics.integrator) != it)
-      knob("integrator", "integrator", it, fmt::format("numerics.integrator=\"{}\"", it));
+      knob("integrator", "integrator", it, {fmt::format("numerics.integrator=\"{}\"", it)});
   return runs;
 }
 

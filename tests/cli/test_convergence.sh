@@ -75,18 +75,19 @@ assert "double" in s["precision"]
 k = list(csv.DictReader(open(os.path.join(d, "knobs.csv"))))
 assert [(r["knob"], r["value"]) for r in k] == [("baseline", "cubic_spline, cfl 0.2"),
     ("kernel", "wendland_c2"), ("cfl", "0.1"), ("cfl", "0.3"), ("cells_per_support", "2"),
-    ("sort_interval", "10"), ("integrator", "leapfrog")], k
+    ("sort_interval", "10"), ("skin", "0"), ("integrator", "leapfrog")], k
 assert all(r["status"] == "ok" and float(r["dp_m"]) == 0.02 for r in k), k
 assert k[0]["folder"] == "dp_0.02"            # the baseline is the finest level, not rerun
 steps = {r["value"]: int(r["steps"]) for r in k[2:4]}
-# The neighbour knobs sum the same pairs in another order: the front moves by round-off only.
+# The neighbour knobs (5x5 cells, the cell grid re-sorted every 10 steps, the cell grid without
+# the Verlet list) sum the same pairs in another order: the front moves by round-off only.
 front = next(c for c in k[0] if c.startswith("front_x_t"))
-for r in k[4:6]:
+for r in k[4:7]:
     assert abs(float(r[front]) - float(k[0][front])) < 1e-6, (r, k[0])
 # The leapfrog takes the acoustic limit's steps (to 1%: c and |v| of its own state) and keeps
 # the front within dx / 10.
-assert abs(int(k[6]["steps"]) - int(k[0]["steps"])) <= 0.01 * int(k[0]["steps"]), (k[6], k[0])
-assert abs(float(k[6][front]) - float(k[0][front])) < 0.002, (k[6], k[0])
+assert abs(int(k[7]["steps"]) - int(k[0]["steps"])) <= 0.01 * int(k[0]["steps"]), (k[7], k[0])
+assert abs(float(k[7][front]) - float(k[0][front])) < 0.002, (k[7], k[0])
 assert steps["0.1"] > int(k[0]["steps"]) > steps["0.3"], steps   # a smaller CFL takes more steps
 cfg = json.load(open(os.path.join(d, "knob_kernel_wendland_c2_dp_0.02", "run.json")))["config"]
 assert cfg["discretisation"]["kernel"] == "wendland_c2" and cfg["discretisation"]["dx"] == 0.02
@@ -97,8 +98,8 @@ fi
 # --reuse: the same runs are measured again, not rerun, here at another front time.
 if expect 0 "$app" dam_break --dp 0.04,0.03,0.02 --end-time 0.1 --threads 1 --knobs --reuse \
     --front-time 0.05 --output "$out" "${dom[@]}"; then
-  [ "$(grep -c "finished earlier with the same scene: reused" "$work/last.out")" -eq 9 ] ||
-    { echo "FAIL: --reuse did not reuse the 9 runs"; cat "$work/last.out"; fail=1; }
+  [ "$(grep -c "finished earlier with the same scene: reused" "$work/last.out")" -eq 10 ] ||
+    { echo "FAIL: --reuse did not reuse the 10 runs"; cat "$work/last.out"; fail=1; }
   head -1 "$out/convergence.csv" | grep -q "front_x_t0.05s_m" || { echo "FAIL: no front at 0.05 s"; fail=1; }
 fi
 expect 2 "$app" dam_break --dp 0.04,0.03,0.02 --end-time 0.1 --front-time 0.5 --output "$work/bad_t" \

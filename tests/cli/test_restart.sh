@@ -41,10 +41,11 @@ case_ sediment 60 120 bed_at_rest.toml --set time.output_interval=0.005
 # The implicit viscous solve: its warm start (a_visc) and totals are in the checkpoint.
 case_ implicit 60 120 bed_at_rest.toml --set time.output_interval=0.005 \
   --set numerics.viscous_integration='"implicit"' --set phases.sand.viscosity_cap=1e5
-# Re-sorting every 7 steps, stopped between two sorts (61 = 7 x 8 + 5): the sort schedule follows
+# Re-sorting every 7 steps (the cell grid, no Verlet list), stopped between two sorts (61 = 7 x 8 + 5): the sort schedule follows
 # the step count and the checkpoint keeps the storage order, so the resume is still exact.
 case_ sort_interval 61 120 dam_break.toml --set discretisation.dx=0.02 \
-  --set time.output_interval=0.005 --set neighbors.sort_interval=7 --set neighbors.cells_per_support=2
+  --set time.output_interval=0.005 --set neighbors.sort_interval=7 --set neighbors.cells_per_support=2 \
+  --set neighbors.skin=0
 # A Verlet list ([neighbors] skin): whether it is still valid, and the list itself, follow from
 # its reference state in the checkpoint (x_list, list_slot), so the resumed run reuses the list
 # the straight run has at step N (water), and rebuilds where it does (Zech's gate removal).

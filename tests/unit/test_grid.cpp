@@ -373,3 +373,22 @@ TEST_CASE("a restart gathers the same Verlet list from the saved reference state
     CHECK(neighbor_order(fresh, q) == neighbor_order(g, p));
   }
 }
+
+TEST_CASE("a periodic x too narrow for cells of support + skin gets the skin that fits", "[grid]") {
+  const Real R = 0.06;
+  // 0.2 m holds three cells of 0.0667 m: the skin shrinks from 0.012 to 0.0067 m.
+  CellGrid<2> g(Vec2(0, 0), Vec2(0.2, 0.3), R, true, 1, 0.2 * R);
+  REQUIRE(g.uses_list());
+  CHECK(g.skin() == Approx(0.2 / 3 - R).epsilon(1e-6));
+  Particles<2> p;
+  random_particles(p, 300, Vec2(0, 0), Vec2(0.2, 0.3), 4);
+  p.enable_neighbor_list();
+  g.update(p);
+  jiggle(p, Real(0.49) * g.skin(), 2);
+  CHECK(g.list_valid(p));
+  CHECK(from_grid(g, p, R, 0.2) == brute_force(p, R, 0.2));
+  // 0.18 m holds three cells of the support alone: no room for a skin, no list.
+  CellGrid<2> narrow(Vec2(0, 0), Vec2(0.18, 0.3), R, true, 1, 0.2 * R);
+  CHECK_FALSE(narrow.uses_list());
+  CHECK(narrow.skin() == 0);
+}

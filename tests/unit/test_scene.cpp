@@ -187,7 +187,8 @@ std::pair<Real, Real> max_differences(const std::vector<std::array<Real, 5>>& a,
 }
 
 TEST_CASE("[neighbors] options change speed, not results", "[scene]") {
-  // The gated dam break: the gate goes at t = 0, then the surge runs for 0.1 s. The options
+  // The gated dam break: the gate goes at t = 0, then the surge runs for 0.1 s, with the default
+  // Verlet list (skin 0.2) against the cell grid alone and other settings. The options
   // sum the same pairs in another order (a cell's particles keep the storage order of the last
   // sort; a Verlet list keeps the order of its last gather), so the states may differ by
   // round-off grown over ~470 steps (measured: 3-5e-16 m and 3-5e-13 kg/m^3), 10 orders of
@@ -196,9 +197,10 @@ TEST_CASE("[neighbors] options change speed, not results", "[scene]") {
   const auto base = dam_break_state("");
   REQUIRE(base.size() == 200);
   for (const char* extra :
-       {"[neighbors]\nsort_interval = 7\n", "[neighbors]\ncells_per_support = 2\n",
-        "[neighbors]\ncells_per_support = 3\nsort_interval = 4\n", "[neighbors]\nskin = 0.1\n",
-        "[neighbors]\nskin = 0.3\ncells_per_support = 2\n"}) {
+       {"[neighbors]\nskin = 0\n", "[neighbors]\nskin = 0\nsort_interval = 7\n",
+        "[neighbors]\nskin = 0\ncells_per_support = 2\n",
+        "[neighbors]\nskin = 0\ncells_per_support = 3\nsort_interval = 4\n",
+        "[neighbors]\nskin = 0.1\n", "[neighbors]\nskin = 0.3\ncells_per_support = 2\n"}) {
     INFO(extra);
     const auto [dx, drho] = max_differences(dam_break_state(extra), base);
     CHECK(dx < 1e-12);   // [m]

@@ -117,7 +117,7 @@ TEST_CASE("dam-break surge front: the leapfrog integrator keeps the symplectic f
   CHECK(worst < 0.004);  // dx / 10 = 1 mm
 }
 
-TEST_CASE("dam-break surge front: a Verlet list leaves the front as it is",
+TEST_CASE("dam-break surge front: the Verlet list leaves the cell grid's front as it is",
           "[validation][dam_break][neighbors]") {
   // The same neighbour sets, summed in the order of the list's last gather: the front may move
   // only by round-off grown over the run (measured: 1.3e-14 a, 3e-12 mm), so the bound of
@@ -125,7 +125,7 @@ TEST_CASE("dam-break surge front: a Verlet list leaves the front as it is",
   // dx (docs/performance.md, "Accuracy effect of speed options").
   const Curve mm = read_curve("lethe_martin_moyce_n2eq2.txt");
   const Curve ko = read_curve("pysph_ko_data.txt");
-  const auto Zc = surge_fronts({}, mm, ko);
+  const auto Zc = surge_fronts({"neighbors.skin=0"}, mm, ko);
   const auto Zv = surge_fronts({"neighbors.skin=0.2"}, mm, ko);
   REQUIRE(Zv.exact.size() == Zc.exact.size());
   Real worst = 0;

@@ -142,8 +142,9 @@ TEST_CASE("hydrostatic tank with dynamic boundary particles holds the water",
 
 TEST_CASE("hydrostatic tank: the [neighbors] speed options leave the pressure as it is",
           "[validation][hydrostatic]") {
-  // Cells of half a support (5x5 stencil) and a re-sort every 10 steps, or a Verlet list, sum
-  // the same pairs in another order: the pressure errors against rho0 g (H - y) agree with the
+  // The cell grid without the default Verlet list, with cells of half a support (5x5 stencil)
+  // and a re-sort every 10 steps, or a Verlet list of another skin, sum the same pairs in
+  // another order: the pressure errors against rho0 g (H - y) agree with the
   // default to round-off grown over the ~1,700 steps of the settling (1e-6 of the 3% criterion
   // and below).
   const auto run = [](const std::string& extra) {
@@ -152,7 +153,8 @@ TEST_CASE("hydrostatic tank: the [neighbors] speed options leave the pressure as
   };
   const auto base = run("");
   for (const char* extra :
-       {"[neighbors]\ncells_per_support = 2\nsort_interval = 10", "[neighbors]\nskin = 0.2"}) {
+       {"[neighbors]\nskin = 0", "[neighbors]\nskin = 0\ncells_per_support = 2\nsort_interval = 10",
+        "[neighbors]\nskin = 0.4\ncells_per_support = 2"}) {
     INFO(extra);
     const auto fast = run(extra);
     CHECK(fast.mass_exact);

@@ -82,6 +82,7 @@ TEST_CASE("1 and 2 threads give identical sediment states in every field",
   };
   const std::vector<Case> cases = {
       {"bed_at_rest.toml", {}},
+      {"bed_at_rest.toml", {"neighbors.skin=0"}},  // the cell grid without the Verlet list
       {"zech_dambreak.toml",
        {"discretisation.dx=0.02", "time.start=-0.004", "discretisation.evolving_h=true"}},
       // The implicit viscous solve: its sums are fixed-order (sph/core/fixed_order_sum.hpp).

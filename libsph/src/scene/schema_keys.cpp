@@ -490,14 +490,16 @@ std::vector<KeySpec> keys_after_phases() {
        .store = to(&NeighborsConfig::sort_interval)},
       {.table = "neighbors",
        .name = "skin",
-       .def = 0.0,
+       .def = 0.2,
        .range = closed(0, 1),
-       .meaning = "Verlet-list skin, as a fraction of the kernel support; 0 = off. With a "
-                  "skin the grid gathers each particle's candidates within support + skin "
-                  "once and reuses them, filtered at the support, until a particle has moved "
-                  "skin / 2 (then it re-bins, re-sorts and gathers again; sort_interval is "
-                  "not used). Every particle sees the same neighbours as without a list, in "
-                  "the order of the last gather, so sums change at round-off level only",
+       .meaning =
+           "Verlet-list skin, as a fraction of the kernel support; 0 = off. With a "
+           "skin the grid gathers each particle's candidates within support + skin "
+           "once and reuses them, filtered at the support, until a particle has moved "
+           "skin / 2 (then it re-bins, re-sorts and gathers again; sort_interval is "
+           "not used). Every particle sees the same neighbours as without a list, in "
+           "the order of the last gather, so sums change at round-off level only. A periodic "
+           "domain narrower than 3 (support + skin) gets the skin that fits",
        .doc_unit = "kernel support",
        .store = to(&NeighborsConfig::skin)},
   };

@@ -52,7 +52,8 @@ class CellGrid {
  public:
   /// Cells of support / cells_per_support (a (2 cells_per_support + 1)^D stencil) cover [lo, hi];
   /// particles outside are binned into the edge cells (still correct, slower).
-  /// skin [m] > 0 keeps a Verlet list of the candidates within support + skin (see above).
+  /// skin [m] > 0 keeps a Verlet list of the candidates within support + skin (see above); in a
+  /// periodic x too narrow for its cells the skin shrinks to fit (skin() says what it is).
   CellGrid(const Vec<D>& lo, const Vec<D>& hi, Real support, bool periodic_x = false,
            int cells_per_support = 1, Real skin = 0)
       : lo_(lo),
@@ -66,7 +67,17 @@ class CellGrid {
     if (cells_per_support < 1 || cells_per_support > 3)
       throw std::invalid_argument("CellGrid: cells_per_support must be 1, 2 or 3");
     if (!(skin >= 0)) throw std::invalid_argument("CellGrid: skin must be >= 0");
-    const Real cell = (support + skin) / cells_per_support;
+    // A periodic x must hold 2k + 1 cells of (support + skin) / k: a narrower one gets the
+    // largest skin that fits (none below 1% of the support).
+    if (periodic_x) {
+      const int k = cells_per_support;
+      const Real fit = (hi[0] - lo[0]) / (2 * k + 1) * k * (1 - 1e-9) - support;
+      if (skin > fit) {
+        skin_ = fit > Real(0.01) * support ? fit : 0;
+        list_radius2_ = (support + skin_) * (support + skin_);
+      }
+    }
+    const Real cell = (support + skin_) / cells_per_support;
     Index total = 1;
     for (int d = 0; d < D; ++d) {
       const Real len = hi[d] - lo[d];

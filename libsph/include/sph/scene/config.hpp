@@ -188,7 +188,7 @@ struct ChecksConfig {
 struct NeighborsConfig {
   int cells_per_support = 1;  ///< [-] cells of support / k, a (2k + 1)^2 stencil, in [1, 3]
   int sort_interval = 1;      ///< [steps] Morton re-sort of the storage every k steps, [1, 1000]
-  Real skin = 0;              ///< [support] Verlet-list skin, [0, 1]; 0: the cell grid every step
+  Real skin = 0.2;            ///< [support] Verlet-list skin, [0, 1]; 0: the cell grid every step
 };
 
 /// [diagnostics]: case-specific measurements written to timeseries.csv.

@@ -53,7 +53,7 @@ class Simulation {
           " m does not match the model's h = " + std::to_string(model_.h) + " m");
     enable_model_fields(model_, p_);
     if (leapfrog()) p_.enable_carried_rates();
-    if (opt_.skin > 0) p_.enable_neighbor_list();
+    if (grid_.uses_list()) p_.enable_neighbor_list();
     if (model_.saturated_sediment())
       pore_ = PorePressureColumns<D>(opt_.domain_min[0], opt_.domain_max[0], model_.dx, model_.h);
     fill(p_, static_cast<const Model<D>&>(model_));

@@ -26,7 +26,7 @@ struct SimulationOptions {
   int cells_per_support = 1;  ///< neighbour cells per kernel support, [1, 3]
   int sort_interval = 1;      ///< [steps] between Morton re-sorts of the storage
   /// [-] Verlet-list skin as a fraction of the kernel support (0: the cell grid every step).
-  Real skin = 0;
+  Real skin = 0.2;
   Real start_time = 0;                             ///< [s]
   Integrator integrator = Integrator::symplectic;  ///< two evaluations per step, or leapfrog's one
   TimeStepControl step;                            ///< fixed or adaptive dt and its factors
