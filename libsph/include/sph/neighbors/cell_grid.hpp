@@ -167,7 +167,12 @@ class CellGrid {
   }
 
   /// Entries of the Verlet list (candidates within support + skin), 0 without one.
-  std::size_t list_entries() const noexcept { return list_built_ ? list_j_.size() : 0; }
+  std::size_t list_entries() const noexcept {
+    if (!list_built_) return 0;
+    std::size_t e = 0;
+    for (int t = 0; t < list_threads_; ++t) e += part_[static_cast<std::size_t>(t)].used;
+    return e;
+  }
 
   /// Whether the storage order is the cell order of the last bin() (reorder() since).
   bool sorted() const noexcept { return sorted_; }
@@ -210,11 +215,12 @@ class CellGrid {
   template <class F>
   SPH_INLINE void for_each_neighbor(const std::vector<Vec<D>>& x, Index i, F&& f) const {
     if (list_built_) {
-      const Index first = list_off_[i], end = list_off_[i + 1];
-      for (Index k = first; k < end; ++k) {
-        const Index j = list_j_[k];
+      const Index* const J = list_first_[i];
+      const Real* const S = periodic_ ? list_shift_first_[i] : nullptr;
+      for (Index k = 0, end = list_count_[i]; k < end; ++k) {
+        const Index j = J[k];
         Vec<D> xij = x[i] - x[j];
-        if (periodic_) xij[0] += list_shift_[k];
+        if (periodic_) xij[0] += S[k];
         const Real r2 = xij.squaredNorm();
         if (r2 < support2_) f(j, xij, std::sqrt(r2));
       }
@@ -246,12 +252,14 @@ class CellGrid {
     if (list_built_) {  // the Verlet list: its entries filtered at the support
       const auto from_list = [&]<bool Periodic>() SPH_INLINE {
         const Real x0 = x[i][0], x1 = x[i][1];
-        const Index end = list_off_[i + 1];
-        for (Index k = list_off_[i]; k < end;) {
+        const Index* const J = list_first_[i];
+        const Real* const S = Periodic ? list_shift_first_[i] : nullptr;
+        const Index end = list_count_[i];
+        for (Index k = 0; k < end;) {
           const Index stop = std::min<Index>(end, k + (NeighborBatch<D>::capacity - n));
           for (; k < stop; ++k) {
-            const Index j = list_j_[k];
-            const Real d0 = (Periodic ? x0 + list_shift_[k] : x0) - x[j][0], d1 = x1 - x[j][1];
+            const Index j = J[k];
+            const Real d0 = (Periodic ? x0 + S[k] : x0) - x[j][0], d1 = x1 - x[j][1];
             const Real r2 = d0 * d0 + d1 * d1;
             b.dx[0][n] = d0;
             b.dx[1][n] = d1;
@@ -329,12 +337,14 @@ class CellGrid {
   /// The Verlet list of the positions `pos` binned last: for each particle, in the stencil's
   /// order, every j != i closer than support + skin (minimum image, shift per entry). One pass:
   /// each thread gathers a fixed block of particles into its own buffer (branch-free, as
-  /// for_each_neighbor_batch), and the blocks are copied into the list in particle order, so the
-  /// list does not depend on the thread count. The buffers only grow, from build to build.
+  /// for_each_neighbor_batch), which holds that block's entries; each particle's entries, and
+  /// their order, do not depend on the thread count. The buffers grow by a quarter when full and
+  /// are reused from build to build (no allocation once they have the size of the scene).
   void gather_list(const std::vector<Vec<D>>& pos) {
     const Index n = static_cast<Index>(pos.size());
-    list_off_.resize(static_cast<std::size_t>(n) + 1);
-    list_off_[0] = 0;
+    list_first_.resize(static_cast<std::size_t>(n));
+    list_shift_first_.assign(periodic_ ? static_cast<std::size_t>(n) : 0, nullptr);
+    list_count_.resize(static_cast<std::size_t>(n));
     int threads = 1;
 #pragma omp parallel
     {
@@ -348,13 +358,29 @@ class CellGrid {
       const Index lo = static_cast<Index>(std::int64_t(n) * t / threads);
       const Index hi = static_cast<Index>(std::int64_t(n) * (t + 1) / threads);
       Part& part = part_[static_cast<std::size_t>(t)];
+      // A buffer too small for the block (the first gather) is sized once from a sample of its
+      // particles, plus a tenth, instead of growing (and copying) many times.
+      std::size_t sampled = 0, samples = 0;
+      for (Index i = lo; i < hi && part.j.empty(); i += 64, ++samples)
+        for_each_stencil_cell(i, [&](Index first, Index end, Real shift) SPH_INLINE {
+          Vec<D> xs = pos[i];
+          xs[0] += shift;
+          for (Index k = first; k < end; ++k)
+            sampled += (xs - pos[sorted_ ? k : order_[k]]).squaredNorm() < list_radius2_;
+        });
+      if (samples > 0) {
+        part.j.resize(
+            static_cast<std::size_t>(1.1 * double(sampled) / double(samples) * double(hi - lo)) +
+            64);
+        if (periodic_) part.shift.resize(part.j.size());
+      }
       std::size_t len = 0;
       for (Index i = lo; i < hi; ++i) {
         const std::size_t before = len;
         for_each_stencil_cell(i, [&](Index first, Index end, Real shift) SPH_INLINE {
           const std::size_t room = len + static_cast<std::size_t>(end - first);
           if (room > part.j.size()) {
-            part.j.resize(std::max(room, 2 * part.j.size()));
+            part.j.resize(std::max(room, part.j.size() + part.j.size() / 4));
             if (periodic_) part.shift.resize(part.j.size());
           }
           const Real x0 = pos[i][0] + shift;
@@ -367,22 +393,19 @@ class CellGrid {
             len += static_cast<std::size_t>(r2 < list_radius2_) & static_cast<std::size_t>(j != i);
           }
         });
-        list_off_[i + 1] = static_cast<Index>(len - before);
+        list_count_[i] = static_cast<Index>(len - before);
       }
       part.used = len;
-    }
-    for (Index i = 0; i < n; ++i) list_off_[i + 1] += list_off_[i];
-    list_j_.resize(static_cast<std::size_t>(list_off_[n]));
-    list_shift_.resize(periodic_ ? list_j_.size() : 0);
-#pragma omp parallel for schedule(static)
-    for (int t = 0; t < threads; ++t) {
-      const Index lo = static_cast<Index>(std::int64_t(n) * t / threads);
-      const Part& part = part_[static_cast<std::size_t>(t)];
-      std::copy_n(part.j.begin(), part.used, list_j_.begin() + list_off_[lo]);
-      if (periodic_)
-        std::copy_n(part.shift.begin(), part.used, list_shift_.begin() + list_off_[lo]);
+      // The block's buffer has its final size now: point each particle at its entries.
+      std::size_t at = 0;
+      for (Index i = lo; i < hi; ++i) {
+        list_first_[i] = part.j.data() + at;
+        if (periodic_) list_shift_first_[i] = part.shift.data() + at;
+        at += static_cast<std::size_t>(list_count_[i]);
+      }
     }
     list_n_ = n;
+    list_threads_ = threads;
     list_built_ = true;
   }
 
@@ -474,18 +497,20 @@ class CellGrid {
   std::vector<Index> rank_;   // linear cell -> Morton rank
   std::vector<Index> start_;  // Morton rank -> first particle; size cells + 1
   std::vector<Index> cell_, key_, order_, fill_, sorted_cell_;
-  // The Verlet list (skin > 0): particle i's candidates are list_j_[list_off_[i] ...
-  // list_off_[i + 1]), with the periodic image shift of each in list_shift_.
+  // The Verlet list (skin > 0): particle i's list_count_[i] candidates start at list_first_[i]
+  // (in its block's buffer, part_), their periodic image shifts at list_shift_first_[i].
   bool list_built_ = false;
   Index list_n_ = 0;
-  std::vector<Index> list_off_, list_j_;
-  std::vector<Real> list_shift_;
-  struct Part {  // one thread's block of the list while it is gathered
+  std::vector<const Index*> list_first_;
+  std::vector<const Real*> list_shift_first_;
+  std::vector<Index> list_count_;
+  struct Part {  // one thread's block of the list
     std::vector<Index> j;
     std::vector<Real> shift;
     std::size_t used = 0;
   };
   std::vector<Part> part_;
+  int list_threads_ = 0;  // the blocks of the last gather
 };
 
 }  // namespace sph
