@@ -95,7 +95,7 @@ int main(int argc, char** argv) {
   CLI::App app{"libsph benchmark: the water step on a 2D dam break"};
   double dp = 0.01, h_over_dx = 1.3;
   int threads = 0, steps = 0, warmup = 5, cells_per_support = 1, sort_interval = 1;
-  double sim_time = 0.1, skin = 0.2;
+  double sim_time = 0.1, skin = sph::SimulationOptions<2>{}.skin;
   bool sediment = false;
   double cap = 200.0;
   std::string viscous = "explicit";
@@ -126,9 +126,9 @@ int main(int argc, char** argv) {
   app.add_option("--sort-interval", sort_interval,
                  "[neighbors] sort_interval: Morton re-sort every S steps")
       ->check(CLI::Range(1, 1000));
-  app.add_option(
-         "--skin", skin,
-         "[neighbors] skin: Verlet-list skin as a fraction of the support (default 0.2; 0: off)")
+  app.add_option("--skin", skin,
+                 "[neighbors] skin: Verlet-list skin as a fraction of the support (0: off)")
+      ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
   app.add_flag("--json", json, "print one JSON object");
   CLI11_PARSE(app, argc, argv);

@@ -77,6 +77,15 @@ Fronts surge_fronts(const std::vector<std::string>& overrides, const Curve& mm, 
   return Z;
 }
 
+/// The largest |Z_a - Z_b| of the exact (leading-particle) fronts of two runs [a].
+Real worst_front_difference(const Fronts& a, const Fronts& b) {
+  REQUIRE(a.exact.size() == b.exact.size());
+  Real worst = 0;
+  for (std::size_t k = 0; k < a.exact.size(); ++k)
+    worst = std::max(worst, std::abs(a.exact[k] - b.exact[k]));
+  return worst;
+}
+
 }  // namespace
 
 TEST_CASE("dam-break surge front between Martin & Moyce - 0.1 and Ritter",
@@ -104,14 +113,13 @@ TEST_CASE("dam-break surge front: the leapfrog integrator keeps the symplectic f
   const auto Zs = surge_fronts({}, mm, ko);
   const auto Zl = surge_fronts({"numerics.integrator=\"leapfrog\""}, mm, ko);
   REQUIRE(Zl.binned.size() == Zs.binned.size());
-  Real worst = 0;
   for (std::size_t k = 0; k < Zl.binned.size(); ++k) {
     const Real T = 0.5 + 0.25 * static_cast<Real>(k);
     INFO("T = " << T << ", Z leapfrog = " << Zl.binned[k] << ", symplectic " << Zs.binned[k]);
     CHECK(Zl.binned[k] >= mm.at(T) - 0.1);
     CHECK(Zl.binned[k] <= 1 + 2 * T);
-    worst = std::max(worst, std::abs(Zl.exact[k] - Zs.exact[k]));
   }
+  const Real worst = worst_front_difference(Zl, Zs);
   fmt::print("dam break: leapfrog against symplectic front, worst |dZ| = {:.4f} ({:.1f} mm)\n",
              worst, worst * 250);
   CHECK(worst < 0.004);  // dx / 10 = 1 mm
@@ -127,10 +135,7 @@ TEST_CASE("dam-break surge front: the Verlet list leaves the cell grid's front a
   const Curve ko = read_curve("pysph_ko_data.txt");
   const auto Zc = surge_fronts({"neighbors.skin=0"}, mm, ko);
   const auto Zv = surge_fronts({"neighbors.skin=0.2"}, mm, ko);
-  REQUIRE(Zv.exact.size() == Zc.exact.size());
-  Real worst = 0;
-  for (std::size_t k = 0; k < Zv.exact.size(); ++k)
-    worst = std::max(worst, std::abs(Zv.exact[k] - Zc.exact[k]));
+  const Real worst = worst_front_difference(Zv, Zc);
   fmt::print("dam break: Verlet list against cell grid front, worst |dZ| = {:.3g} ({:.3g} mm)\n",
              worst, worst * 250);
   CHECK(worst < 1e-8);

@@ -334,12 +334,26 @@ class CellGrid {
     f(b, n);
   }
 
+  /// Calls f(j, shift, inside) for every candidate j of i's stencil in the cells of the last
+  /// bin(), inside = j != i and |pos_i - pos_j| (minimum image) < support + skin.
+  template <class F>
+  SPH_INLINE void for_each_list_candidate(const std::vector<Vec<D>>& pos, Index i, F&& f) const {
+    for_each_stencil_cell(i, [&](Index first, Index end, Real shift) SPH_INLINE {
+      Vec<D> xs = pos[i];
+      xs[0] += shift;
+      for (Index k = first; k < end; ++k) {
+        const Index j = sorted_ ? k : order_[k];
+        f(j, shift, ((xs - pos[j]).squaredNorm() < list_radius2_) & (j != i));
+      }
+    });
+  }
+
   /// The Verlet list of the positions `pos` binned last: for each particle, in the stencil's
   /// order, every j != i closer than support + skin (minimum image, shift per entry). One pass:
   /// each thread gathers a fixed block of particles into its own buffer (branch-free, as
   /// for_each_neighbor_batch), which holds that block's entries; each particle's entries, and
-  /// their order, do not depend on the thread count. The buffers grow by a quarter when full and
-  /// are reused from build to build (no allocation once they have the size of the scene).
+  /// their order, do not depend on the thread count. The buffers are sized from a sample at
+  /// the first gather, grow by a quarter when full and are reused from build to build.
   void gather_list(const std::vector<Vec<D>>& pos) {
     const Index n = static_cast<Index>(pos.size());
     list_first_.resize(static_cast<std::size_t>(n));
@@ -362,36 +376,21 @@ class CellGrid {
       // particles, plus a tenth, instead of growing (and copying) many times.
       std::size_t sampled = 0, samples = 0;
       for (Index i = lo; i < hi && part.j.empty(); i += 64, ++samples)
-        for_each_stencil_cell(i, [&](Index first, Index end, Real shift) SPH_INLINE {
-          Vec<D> xs = pos[i];
-          xs[0] += shift;
-          for (Index k = first; k < end; ++k)
-            sampled += (xs - pos[sorted_ ? k : order_[k]]).squaredNorm() < list_radius2_;
-        });
-      if (samples > 0) {
-        part.j.resize(
+        for_each_list_candidate(pos, i, [&](Index, Real, bool in) SPH_INLINE { sampled += in; });
+      if (samples > 0)
+        part.grow(
             static_cast<std::size_t>(1.1 * double(sampled) / double(samples) * double(hi - lo)) +
-            64);
-        if (periodic_) part.shift.resize(part.j.size());
-      }
+                64,
+            periodic_);
       std::size_t len = 0;
       for (Index i = lo; i < hi; ++i) {
         const std::size_t before = len;
-        for_each_stencil_cell(i, [&](Index first, Index end, Real shift) SPH_INLINE {
-          const std::size_t room = len + static_cast<std::size_t>(end - first);
-          if (room > part.j.size()) {
-            part.j.resize(std::max(room, part.j.size() + part.j.size() / 4));
-            if (periodic_) part.shift.resize(part.j.size());
-          }
-          const Real x0 = pos[i][0] + shift;
-          for (Index k = first; k < end; ++k) {
-            const Index j = sorted_ ? k : order_[k];
-            Real r2 = (x0 - pos[j][0]) * (x0 - pos[j][0]);
-            for (int d = 1; d < D; ++d) r2 += (pos[i][d] - pos[j][d]) * (pos[i][d] - pos[j][d]);
-            part.j[len] = j;
-            if (periodic_) part.shift[len] = shift;
-            len += static_cast<std::size_t>(r2 < list_radius2_) & static_cast<std::size_t>(j != i);
-          }
+        // Every candidate is written, the length advances only for one inside the radius.
+        for_each_list_candidate(pos, i, [&](Index j, Real shift, bool in) SPH_INLINE {
+          if (len == part.j.size()) part.grow(len + len / 4 + 64, periodic_);
+          part.j[len] = j;
+          if (periodic_) part.shift[len] = shift;
+          len += static_cast<std::size_t>(in);
         });
         list_count_[i] = static_cast<Index>(len - before);
       }
@@ -508,6 +507,10 @@ class CellGrid {
     std::vector<Index> j;
     std::vector<Real> shift;
     std::size_t used = 0;
+    void grow(std::size_t size, bool periodic) {
+      j.resize(size);
+      if (periodic) shift.resize(size);
+    }
   };
   std::vector<Part> part_;
   int list_threads_ = 0;  // the blocks of the last gather

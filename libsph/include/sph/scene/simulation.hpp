@@ -278,7 +278,8 @@ class Simulation {
   /// Makes the neighbour search exact for the positions now. The cell grid bins them, and
   /// re-sorts the storage when `may_sort` and [neighbors] sort_interval says so; a Verlet list
   /// ([neighbors] skin) is rebuilt only once it has gone stale, re-sorting when `may_sort`
-  /// (never between a step's save of its start state and its corrector).
+  /// (never between a step's save of its start state and its corrector; its check, binning,
+  /// sort and gather all count as grid time).
   void prepare_neighbors(bool may_sort) {
     if (!grid_.uses_list()) {
       timed(times_.grid, [&] { grid_.bin(p_.x); });
@@ -287,13 +288,7 @@ class Simulation {
         timed(times_.sort, [&] { grid_.reorder(p_); });
       return;
     }
-    bool valid = false;
-    timed(times_.grid, [&] { valid = grid_.list_valid(p_); });
-    if (valid) return;
-    timed(times_.grid, [&] { grid_.bin(p_.x); });
-    if (may_sort) timed(times_.sort, [&] { grid_.reorder(p_); });
-    timed(times_.grid, [&] { grid_.build_list(p_); });
-    ++list_builds_;
+    timed(times_.grid, [&] { list_builds_ += grid_.refresh_list(p_, may_sort) ? 1 : 0; });
   }
   void wrap() {
     if (opt_.periodic_x) wrap_periodic_x(p_, opt_.domain_min[0], grid_.period_x());
