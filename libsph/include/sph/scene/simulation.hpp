@@ -173,9 +173,11 @@ class Simulation {
       const bool general = pair_pass_is_general(model_, p_.has_stress());
       const auto rates = [&]<bool Apparent, bool Evolving>() {
         if (general)
-          continuity_and_momentum<Apparent, Evolving, true>(grid_, p_, W_, model_, mu_carry_);
+          continuity_and_momentum<Apparent, Evolving, true>(grid_, p_, W_, model_, mu_carry_,
+                                                            &pair_workspace_);
         else
-          continuity_and_momentum<Apparent, Evolving, false>(grid_, p_, W_, model_, mu_carry_);
+          continuity_and_momentum<Apparent, Evolving, false>(grid_, p_, W_, model_, mu_carry_,
+                                                             &pair_workspace_);
       };
       const bool evolving = model_.evolving_h;
       if (apparent && evolving)
@@ -366,6 +368,7 @@ class Simulation {
   OpenBoundaries<D> open_;
   CellGrid<D> grid_;
   PorePressureColumns<D> pore_;
+  PairWorkspace pair_workspace_;  ///< the pair pass's neighbour records
   TimeStepControl control_;
   StepLimit limit_{0, DtLimit::cfl};
   Real t_ = 0, dt_ = 0;

@@ -30,6 +30,7 @@
 #include <sph/terms/strain_rate_stress.hpp>
 #include <sph/terms/viscous_stress.hpp>
 #include <sph/terms/wall_ghost.hpp>
+#include <vector>
 
 namespace sph {
 
@@ -40,8 +41,9 @@ namespace sph {
 /// phases are possible (runtime checks in the pair loop); without it (pair_pass_is_general false)
 /// the loop is compiled without them, which lets the compiler vectorise it.
 ///
-/// The neighbours come in compacted batches (CellGrid::for_each_neighbor_batch), and the pair
-/// body has no data-dependent branch: walls, phases and the optional terms enter through blends
+/// The neighbours come in compacted batches (CellGrid::for_each_neighbor_batch), their state
+/// from one packed PairRecord each (filled at the start of the pass), and the pair body has no
+/// data-dependent branch: walls, phases and the optional terms enter through blends
 /// and factors that are 0 or 1, so the loop vectorises (docs/performance.md). The viscous
 /// pair coefficient is pair_viscosity(mu_i, mu_j) (terms/viscous_stress.hpp), from a table for the
 /// phase constants.
@@ -51,6 +53,30 @@ inline constexpr int max_phase_table = 8;
 inline SPH_INLINE Real lane_sum(const Real (&s)[4]) noexcept {
   return (s[0] + s[1]) + (s[2] + s[3]);
 }
+
+/// The state of a neighbour j that the pair pass reads, packed into one cache line per particle
+/// (PairWorkspace): its velocity, the velocity its viscous term sees (v_j for a fluid neighbour,
+/// the ghost velocity for a wall, wall_ghost.hpp), density, pressure, mass, and its phase as a
+/// number (-1 for a wall). One record read per neighbour instead of ten scalar arrays.
+struct alignas(64) PairRecord {
+  Real v[2];
+  Real u[2];
+  Real rho, p, m;
+  Real phase;
+};
+static_assert(sizeof(PairRecord) == 64);
+
+/// What a scene with a non-Newtonian phase adds per neighbour: its apparent viscosity [Pa s]
+/// and whether its phase is integrated implicitly (0 or 1; 0 for a wall, which takes i's).
+struct PairViscosityRecord {
+  Real eta, implicit;
+};
+
+/// The pair pass's per-particle records, kept between calls so that a step does not allocate.
+struct PairWorkspace {
+  std::vector<PairRecord> records;
+  std::vector<PairViscosityRecord> viscosity;
+};
 
 /// Whether a scene needs the General pair pass.
 template <int D>
@@ -62,7 +88,8 @@ bool pair_pass_is_general(const Model<D>& model, bool has_stress) noexcept {
 template <bool ApparentViscosity = false, bool EvolvingH = false, bool General = true, int D,
           class K>
 void continuity_and_momentum(const CellGrid<D>& grid, Particles<D>& p, const K& W,
-                             const Model<D>& model, Real mu_carry = 0) {
+                             const Model<D>& model, Real mu_carry = 0,
+                             PairWorkspace* workspace = nullptr) {
   static_assert(D == 2, "the pair pass is 2D");
   const Index n = p.size();
   const Real eta2 = model.eta2();
@@ -79,10 +106,6 @@ void continuity_and_momentum(const CellGrid<D>& grid, Particles<D>& p, const K& 
   const bool ghost_velocity = p.has_wall_velocity();
   const Vec<D>* const v = p.v.data();
   const Vec<D>* const vw = ghost_velocity ? p.vw.data() : p.v.data();
-  // The velocities as flat arrays (Vec<D> is D contiguous doubles): an index-driven load
-  // v_flat[D j + d] is a gather the vectoriser accepts, v[j][d] is not.
-  const Real* const v_flat = v->data();
-  const Real* const vw_flat = vw->data();
   const Real* const rho = p.rho.data();
   const Real* const pr = p.p.data();
   const Real* const m = p.m.data();
@@ -116,10 +139,37 @@ void continuity_and_momentum(const CellGrid<D>& grid, Particles<D>& p, const K& 
         mu_tab[a * nph + c] = implicit ? explicit_part(mu_ac, imp[a] * imp[c]) : mu_ac;
       }
     }
+  PairWorkspace local;
+  PairWorkspace& ws = workspace ? *workspace : local;
+  const auto un = static_cast<std::size_t>(n);
+  if (ws.records.size() < un) ws.records.resize(un);
+  if (ApparentViscosity && ws.viscosity.size() < un) ws.viscosity.resize(un);
+  PairRecord* const rec = ws.records.data();
+  PairViscosityRecord* const vrec = ApparentViscosity ? ws.viscosity.data() : nullptr;
+  // Both loops hand each thread the same contiguous half (static), as the list gather, the EOS
+  // and the integrator do: a thread then reads the records, list entries and state that it
+  // wrote itself, from its own core's cache. Dynamic chunks (before 2026-12-23) scattered them
+  // over both cores and cost 1.24x on 2 threads (docs/performance.md, "Issue 15, third step").
 #pragma omp parallel
   {
+#pragma omp for schedule(static)
+    for (Index j = 0; j < n; ++j) {
+      const bool fluid_j = kind[j] != Kind::wall;
+      const Real fj = fluid_j ? Real(1) : Real(0);
+      PairRecord& r = rec[j];
+      r.v[0] = v[j][0];
+      r.v[1] = v[j][1];
+      r.u[0] = viscous_neighbor_velocity(fj, v[j][0], vw[j][0]);
+      r.u[1] = viscous_neighbor_velocity(fj, v[j][1], vw[j][1]);
+      r.rho = rho[j];
+      r.p = pr[j];
+      r.m = m[j];
+      r.phase = fluid_j ? static_cast<Real>(phase[j]) : Real(-1);
+      if constexpr (ApparentViscosity)
+        vrec[j] = {eta[j], implicit && fluid_j ? imp[phase[j]] : Real(0)};
+    }
     NeighborBatch<D> b;
-#pragma omp for schedule(dynamic, 512)
+#pragma omp for schedule(static)
     for (Index i = 0; i < n; ++i) {
       const bool fluid_i = kind[i] == Kind::fluid;
       if (!fluid_i && !dbc) continue;  // dummy walls get their state from dummy_wall_state
@@ -131,6 +181,7 @@ void continuity_and_momentum(const CellGrid<D>& grid, Particles<D>& p, const K& 
       const Real dcoef = diffuse * density_diffusion_coefficient(model.delta, h, eos_i.c0);
       const Real hyd = hydro / (eos_i.c0 * eos_i.c0);
       const Real mui = ApparentViscosity ? eta[i] : mu[phi];
+      const Real imp_i = implicit ? imp[phi] : Real(0);
       const Real hi = EvolvingH ? hs[i] : h;
       const Real av = alpha * h;
       const int row = phi * nph;    // i's row of the phase table
@@ -162,29 +213,31 @@ void continuity_and_momentum(const CellGrid<D>& grid, Particles<D>& p, const K& 
               for (int l = 0; l < L; ++l) {
                 const int k = k0 + l;
                 const Index j = nb.j[k];
+                const PairRecord& rj = rec[j];
                 const Real r2 = nb.r2[k], r = std::sqrt(r2);
                 const Real dx = nb.dx[0][k], dy = nb.dx[1][k];
                 const Real F = grad_factor(j, r);
-                const Real rhoj = rho[j], rbar = Real(0.5) * (rhoi + rhoj);
+                const Real rhoj = rj.rho, rbar = Real(0.5) * (rhoi + rhoj);
                 // One division gives 1 / rho_j, 1 / (r^2 + eta^2) and 1 / rho_ij.
                 const Real den = r2 + eta2, inv = 1 / (rhoj * den * rbar);
                 const Real inv_rhoj = inv * den * rbar, inv_den = inv * rhoj * rbar;
                 const Real inv_rbar = inv * rhoj * den;
-                const Real mj = m[j], Vj = mj * inv_rhoj;
-                const Real vjx = v_flat[2 * j], vjy = v_flat[2 * j + 1];
+                const Real mj = rj.m, Vj = mj * inv_rhoj;
+                const Real vjx = rj.v[0], vjy = rj.v[1];
                 const Real vdx = (vix - vjx) * dx + (viy - vjy) * dy;
                 sv[l] += Vj * F * vdx;
                 // Blends by fj in {0, 1} (exact), never conditional loads, which the compiler would
-                // sink into a branch and then not vectorise; a wall neighbour reads the phase
-                // table with i's own phase.
-                const bool fluid_j = kind[j] != Kind::wall;
+                // sink into a branch and then not vectorise; a wall neighbour (phase -1) reads the
+                // phase table with i's own phase.
+                const Real tag = rj.phase;
+                const bool fluid_j = tag >= 0;
                 const Real fj = fluid_j ? Real(1) : Real(0);
-                const int phase_j = phase[j], phj = fluid_j ? phase_j : phi;
+                const int phj = fluid_j ? static_cast<int>(tag) : phi;
                 const Real mrr = mj * inv_rhoi * inv_rhoj;
                 const Real reg = r2 * inv_den;
                 // Pressure: -(p_i + p_j) grad W; Monaghan's artificial viscosity, approaching
                 // pairs.
-                Real coef = pressure_pair_coefficient(pi, pr[j]);
+                Real coef = pressure_pair_coefficient(pi, rj.p);
                 if (General && alpha > 0) {
                   const Real cbar = Real(0.5) * (eos_i.c0 + eos[phj].c0);
                   coef += artificial_viscosity_coefficient(av, cbar, vdx, inv_den, rhoi, rhoj,
@@ -201,14 +254,17 @@ void continuity_and_momentum(const CellGrid<D>& grid, Particles<D>& p, const K& 
                 Real mu_pair;
                 if (table) {
                   mu_pair = fj * mu_tab[row + phj] + (1 - fj) * mu_wall[phi];
+                } else if (ApparentViscosity) {
+                  // Branch-free: explicit_part(mu, 0) is mu exactly.
+                  const PairViscosityRecord& vj = vrec[j];
+                  mu_pair = pair_viscosity(mui, fj * vj.eta + (1 - fj) * mui);
+                  mu_pair = explicit_part(mu_pair, imp_i * (fj * vj.implicit + (1 - fj) * imp_i));
                 } else {
-                  const Real muj_fluid = ApparentViscosity ? eta[j] : mu[phj];
-                  mu_pair = pair_viscosity(mui, fj * muj_fluid + (1 - fj) * mui);
+                  mu_pair = pair_viscosity(mui, fj * mu[phj] + (1 - fj) * mui);
                   if (implicit) mu_pair = explicit_part(mu_pair, imp[phi] * imp[phj]);
                 }
                 const Real vis = morris * morris_pair_factor(mrr, mu_pair, F, reg);
-                const Real ujx = viscous_neighbor_velocity(fj, vjx, vw_flat[2 * j]);
-                const Real ujy = viscous_neighbor_velocity(fj, vjy, vw_flat[2 * j + 1]);
+                const Real ujx = rj.u[0], ujy = rj.u[1];
                 // One add per lane sum and pair: the loop's only carried dependences.
                 const Real mF = mrr * F;
                 sx[l] += mF * (coef * dx + tx) + vis * (vix - ujx);
@@ -217,7 +273,7 @@ void continuity_and_momentum(const CellGrid<D>& grid, Particles<D>& p, const K& 
                 // rho^H_i - rho^H_j = rho_ij g . x_ij / c^2(rho_ij), c^2 = c0^2 (rho_ij / rho0)^6.
                 const Real drho = density_diffusion_difference(rhoi, rhoj, rbar, inv_rbar,
                                                                eos_i.rho0, hyd, gx, gy, dx, dy);
-                const Real same = fj * (phase_j == phi ? Real(1) : Real(0));
+                const Real same = tag == static_cast<Real>(phi) ? Real(1) : Real(0);
                 sd[l] += same * Vj * drho * F * reg;
               }
             drho_v += lane_sum(sv);
