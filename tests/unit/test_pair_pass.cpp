@@ -73,3 +73,27 @@ TEST_CASE("pair pass: a reused, stale workspace gives the rates a fresh one give
                       false);
   }
 }
+
+TEST_CASE("pair pass: work_range splits the rows into contiguous ranges of equal work",
+          "[pair_terms]") {
+  // Rows of uneven work: a wall block (0), a dense block (30), a free surface (8).
+  const Index n = 1003;
+  const auto row_work = [](Index i) { return i < 200 ? 0.0 : (i < 700 ? 30.0 : 8.0); };
+  for (int nt : {1, 2, 3, 7}) {
+    std::vector<double> block(static_cast<std::size_t>(nt), 0.0);
+    for (int t = 0; t < nt; ++t)
+      for (Index i = n * t / nt; i < n * (t + 1) / nt; ++i) block[t] += row_work(i);
+    double total = 0;
+    for (double w : block) total += w;
+    Index expect_first = 0;
+    for (int t = 0; t < nt; ++t) {
+      const auto [first, last] = work_range(n, t, nt, block.data(), row_work);
+      CHECK(first == expect_first);  // contiguous, in thread order, from row 0
+      double w = 0;
+      for (Index i = first; i < last; ++i) w += row_work(i);
+      CHECK(std::abs(w - total / nt) <= 30.0);  // within one row's work of the share
+      expect_first = last;
+    }
+    CHECK(expect_first == n);  // every row, once
+  }
+}

@@ -166,6 +166,9 @@ class CellGrid {
     gather_list(p.x_list);
   }
 
+  /// Candidates of particle i in the Verlet list, 0 without one (a measure of i's pair work).
+  Index list_candidates(Index i) const noexcept { return list_built_ ? list_count_[i] : 0; }
+
   /// Entries of the Verlet list (candidates within support + skin), 0 without one.
   std::size_t list_entries() const noexcept {
     if (!list_built_) return 0;

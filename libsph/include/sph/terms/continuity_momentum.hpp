@@ -17,6 +17,8 @@
 ///   D_i = 2 delta h c0 sum_j V_j [(rho_i - rho_j) - (rho_i^H - rho_j^H)] x_ij . grad_i W_ij / (r^2
 ///   + eta^2)
 /// where the hydrostatic part rho_i^H - rho_j^H = rho_ij g . x_ij / c^2(rho_ij) (Fourtakas only).
+#include <omp.h>
+
 #include <array>
 #include <sph/boundary/dummy_particles.hpp>
 #include <sph/kernels/kernels.hpp>
@@ -30,6 +32,7 @@
 #include <sph/terms/strain_rate_stress.hpp>
 #include <sph/terms/viscous_stress.hpp>
 #include <sph/terms/wall_ghost.hpp>
+#include <utility>
 #include <vector>
 
 namespace sph {
@@ -72,11 +75,38 @@ struct PairViscosityRecord {
   Real eta, implicit;
 };
 
-/// The pair pass's per-particle records, kept between calls so that a step does not allocate.
+/// The pair pass's per-particle records, kept between calls so that a step does not allocate,
+/// and each thread's share of the pass's work (work_range).
 struct PairWorkspace {
   std::vector<PairRecord> records;
   std::vector<PairViscosityRecord> viscosity;
+  std::vector<double> work;  ///< per thread: the work in its contiguous n / threads block
 };
+
+/// The contiguous range [first, last) of rows that thread t of nt computes so that every thread
+/// gets the same work (1 + list candidates per computed row), given each thread's work in its
+/// block of n / nt rows (`block_work`, all threads'). A row's cost is its own, so any split
+/// gives the same results; equal work, not equal rows, lets both threads reach the barrier
+/// together (a block with more free surface or more walls has less).
+template <class Work>
+std::pair<Index, Index> work_range(Index n, int t, int nt, const double* block_work,
+                                   const Work& row_work) {
+  double total = 0;
+  for (int k = 0; k < nt; ++k) total += block_work[k];
+  const auto boundary = [&](int u) -> Index {  // the first row of thread u
+    if (u <= 0) return 0;
+    if (u >= nt) return n;
+    const double target = total * u / nt;
+    double before = 0;
+    int k = 0;
+    while (k < nt - 1 && before + block_work[k] < target) before += block_work[k++];
+    Index i = n * k / nt;
+    const Index end = n * (k + 1) / nt;
+    while (i < end && before < target) before += row_work(i++);
+    return i;
+  };
+  return {boundary(t), boundary(t + 1)};
+}
 
 /// Whether a scene needs the General pair pass.
 template <int D>
@@ -146,14 +176,25 @@ void continuity_and_momentum(const CellGrid<D>& grid, Particles<D>& p, const K& 
   if (ApparentViscosity && ws.viscosity.size() < un) ws.viscosity.resize(un);
   PairRecord* const rec = ws.records.data();
   PairViscosityRecord* const vrec = ApparentViscosity ? ws.viscosity.data() : nullptr;
-  // Both loops hand each thread the same contiguous half (static), as the list gather, the EOS
-  // and the integrator do: a thread then reads the records, list entries and state that it
-  // wrote itself, from its own core's cache. Dynamic chunks (before 2026-12-23) scattered them
-  // over both cores and cost 1.24x on 2 threads (docs/performance.md, "Issue 15, third step").
+  const int max_threads = omp_get_max_threads();
+  if (ws.work.size() < static_cast<std::size_t>(max_threads))
+    ws.work.resize(static_cast<std::size_t>(max_threads));
+  double* const block_work = ws.work.data();
+  const auto row_work = [&](Index i) SPH_INLINE {
+    const bool computed = kind[i] == Kind::fluid || dbc;
+    return computed ? 1 + static_cast<double>(grid.list_candidates(i)) : 0.0;
+  };
+  // Each thread packs the records of its contiguous block of n / threads rows (as the list
+  // gather, the EOS and the integrator split the rows) and then computes a contiguous range of
+  // equal work that mostly overlaps that block: a thread reads the list entries, records and
+  // state it wrote itself, from its own core's cache. Dynamic chunks (before 2026-12-23)
+  // scattered them over both cores and cost 1.24x on 2 threads (docs/performance.md, "Issue 15,
+  // third step").
 #pragma omp parallel
   {
-#pragma omp for schedule(static)
-    for (Index j = 0; j < n; ++j) {
+    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+    double my_work = 0;
+    for (Index j = n * t / nt, end = n * (t + 1) / nt; j < end; ++j) {
       const bool fluid_j = kind[j] != Kind::wall;
       const Real fj = fluid_j ? Real(1) : Real(0);
       PairRecord& r = rec[j];
@@ -167,10 +208,13 @@ void continuity_and_momentum(const CellGrid<D>& grid, Particles<D>& p, const K& 
       r.phase = fluid_j ? static_cast<Real>(phase[j]) : Real(-1);
       if constexpr (ApparentViscosity)
         vrec[j] = {eta[j], implicit && fluid_j ? imp[phase[j]] : Real(0)};
+      my_work += row_work(j);
     }
+    block_work[t] = my_work;
+#pragma omp barrier
+    const auto [first, last] = work_range(n, t, nt, block_work, row_work);
     NeighborBatch<D> b;
-#pragma omp for schedule(static)
-    for (Index i = 0; i < n; ++i) {
+    for (Index i = first; i < last; ++i) {
       const bool fluid_i = kind[i] == Kind::fluid;
       if (!fluid_i && !dbc) continue;  // dummy walls get their state from dummy_wall_state
       const Real vix = v[i][0], viy = v[i][1];
