@@ -67,3 +67,6 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/libsphConfigVersion
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/libsphConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/libsphConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/libsph)
+# The licence and how to cite, with the installed library (share/doc/libsph).
+install(FILES ${PROJECT_SOURCE_DIR}/LICENSE ${PROJECT_SOURCE_DIR}/CITATION.cff
+  DESTINATION ${CMAKE_INSTALL_DOCDIR})
