@@ -188,8 +188,8 @@ void continuity_and_momentum(const CellGrid<D>& grid, Particles<D>& p, const K& 
   // gather, the EOS and the integrator split the rows) and then computes a contiguous range of
   // equal work that mostly overlaps that block: a thread reads the list entries, records and
   // state it wrote itself, from its own core's cache. Dynamic chunks (before 2026-12-23)
-  // scattered them over both cores and cost 1.24x on 2 threads (docs/performance.md, "Issue 15,
-  // third step").
+  // scattered them over both cores: up to 1.24x slower on 2 threads, depending on the host's
+  // state (docs/performance.md, "Issue 15, third step").
 #pragma omp parallel
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
