@@ -207,3 +207,36 @@ TEST_CASE("[neighbors] options change speed, not results", "[scene]") {
     CHECK(drho < 1e-9);  // [kg/m^3]
   }
 }
+
+TEST_CASE(
+    "scene size: the particle count is estimated without making them, and a scene too "
+    "large for the memory fails before it allocates",
+    "[scene]") {
+  // The estimate counts the lattices of blocks, walls and gates (holes and open-boundary
+  // buffers aside): within 5% of what fill_particles makes.
+  for (const char* file : {"dam_break.toml", "hydrostatic.toml", "zech_dambreak.toml",
+                           "pipeline_scour.toml", "bed_at_rest.toml"}) {
+    const auto cfg = load_scene_config(std::string(SPH_SOURCE_DIR) + "/configs/" + file);
+    Particles<2> p;
+    fill_particles(cfg, make_model(cfg), p);
+    INFO(file << ": made " << p.size() << ", estimated " << estimated_particle_count(cfg));
+    CHECK(std::abs(estimated_particle_count(cfg) - p.size()) <= 0.05 * p.size());
+  }
+  // The check: the file, the key, the count and the memory, before anything is allocated.
+  const auto cfg = load_scene_config(std::string(SPH_SOURCE_DIR) + "/configs/dam_break.toml",
+                                     {"discretisation.dx=1e-5"});
+  const double n = estimated_particle_count(cfg);
+  CHECK(n > 1e9);
+  CHECK_NOTHROW(check_scene_fits(cfg, n, 2 * n * kBytesPerParticle));
+  try {
+    check_scene_fits(cfg, n, 8e9);
+    FAIL("a scene of " << n << " particles fitted into 8 GB");
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    CHECK(e.key() == "discretisation.dx");
+    CHECK(what.find("dam_break.toml") != std::string::npos);
+    CHECK(what.find("particles") != std::string::npos);
+    CHECK(what.find("8 GB available") != std::string::npos);
+  }
+  CHECK(available_memory_bytes() > 1e8);  // this machine: MemAvailable of /proc/meminfo
+}

@@ -1,9 +1,15 @@
 // Scene filling: particles on a dx lattice from the validated SceneConfig.
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <limits>
+#include <sph/core/error.hpp>
 #include <sph/scene/builder.hpp>
 #include <stdexcept>
+#include <string>
 
 namespace sph {
 
@@ -111,6 +117,66 @@ SimulationOptions<2> simulation_options(const SceneConfig& cfg) {
   }
   o.identity = cfg.physics_json;
   return o;
+}
+
+namespace {
+
+/// lattice_count in double: a scene's dx may make more points than an int holds.
+double lattice_points(Real lo, Real hi, Real dx) {
+  return std::max(0.0, std::floor((hi - lo) / dx + 1e-9));
+}
+
+double rectangle_points(const Vec2& lo, const Vec2& hi, Real dx) {
+  return lattice_points(lo[0], hi[0], dx) * lattice_points(lo[1], hi[1], dx);
+}
+
+}  // namespace
+
+double estimated_particle_count(const SceneConfig& cfg) {
+  const Real dx = cfg.discretisation.dx;
+  const Real pi = std::acos(Real(-1));
+  double n = 0;
+  for (const auto& b : cfg.blocks) n += rectangle_points(b.min, b.max, dx);
+  for (const auto& w : cfg.walls) {
+    const int layers = tank_layers(cfg, w);
+    if (w.shape == WallShape::rectangle) {
+      n += rectangle_points(w.min, w.max, dx);
+    } else if (w.shape == WallShape::circle) {
+      n += std::min(2 * pi * w.radius * layers / dx, pi * w.radius * w.radius / (dx * dx) + 1);
+    } else {  // a tank: the outer box less the fluid box
+      const Real t = layers * dx;
+      const Real side = cfg.domain.periodic_x ? 0 : t;
+      const Vec2 lo(w.min[0] - side, w.min[1] - t);
+      const Vec2 hi(w.max[0] + side, w.max[1] + (w.open_top ? 0 : t));
+      n += std::max(0.0, rectangle_points(lo, hi, dx) - rectangle_points(w.min, w.max, dx));
+    }
+  }
+  for (const auto& g : cfg.gates) n += rectangle_points(g.min, g.max, dx);
+  return n;
+}
+
+double available_memory_bytes() {
+  std::ifstream in("/proc/meminfo");
+  std::string key;
+  double kb = 0;
+  std::string unit;
+  while (in >> key >> kb >> unit)
+    if (key == "MemAvailable:") return kb * 1024;
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
+  if (pages > 0 && page > 0) return static_cast<double>(pages) * static_cast<double>(page);
+  return std::numeric_limits<double>::infinity();
+}
+
+void check_scene_fits(const SceneConfig& cfg, double particles, double available) {
+  const double need = particles * kBytesPerParticle;
+  if (need <= available) return;
+  char text[400];
+  std::snprintf(text, sizeof text,
+                "%.3g m makes about %.3g particles, which need about %.3g GB of memory (%.0f B "
+                "per particle); this machine has %.3g GB available. Raise discretisation.dx (the "
+                "memory grows as dx^-2) or make the scene smaller",
+                cfg.discretisation.dx, particles, need / 1e9, kBytesPerParticle, available / 1e9);
+  throw ConfigError(cfg.source, "discretisation.dx", text);
 }
 
 void fill_particles(const SceneConfig& cfg, const Model<2>& model, Particles<2>& p) {

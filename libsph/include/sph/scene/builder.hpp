@@ -15,6 +15,24 @@ Model<2> make_model(const SceneConfig& cfg);
 /// min + (k + 1/2) dx, mass rho dx^2). Group ids: blocks 0..B-1, walls B..B+W-1, gates B+W.. .
 void fill_particles(const SceneConfig& cfg, const Model<2>& model, Particles<2>& p);
 
+/// About how many particles fill_particles makes, counted from the lattices without making them
+/// (blocks without their holes, every wall and gate; open-boundary buffers not included).
+double estimated_particle_count(const SceneConfig& cfg);
+
+/// Peak memory per particle of a run [B]: 468-472 B measured at 1-2 x 10^6 particles with the
+/// Verlet list and the pair records (docs/performance.md), rounded up.
+inline constexpr double kBytesPerParticle = 500;
+
+/// The memory this machine has available now [B]: MemAvailable of /proc/meminfo, else the
+/// physical memory, else infinity (no check).
+double available_memory_bytes();
+
+/// Throws ConfigError, naming the scene's source and discretisation.dx, when `particles` at
+/// kBytesPerParticle would need more than `available` bytes: a scene too large for the machine
+/// fails before it allocates, with the particle count and the memory it would need (the
+/// Simulation's scene constructor calls it first).
+void check_scene_fits(const SceneConfig& cfg, double particles, double available);
+
 /// The options a validated scene describes (domain, [neighbors], [numerics] step and solve
 /// control, [[gates]], its physics_json as the checkpoint identity).
 SimulationOptions<2> simulation_options(const SceneConfig& cfg);

@@ -73,7 +73,8 @@ class Simulation {
 
   /// A scene file's scene (its [discretisation] kernel and h must be `kernel`'s).
   Simulation(const SceneConfig& cfg, const K& kernel)
-      : Simulation(make_model(cfg), kernel, simulation_options(checked_kernel(cfg, kernel)),
+      : Simulation(make_model(checked_size(cfg)), kernel,
+                   simulation_options(checked_kernel(cfg, kernel)),
                    [&cfg](Particles<D>& p, const Model<D>& m) { fill_particles(cfg, m, p); }) {}
 
   /// One step of the scene's integrator, clipped to end at `t_max` at the latest.
@@ -247,6 +248,12 @@ class Simulation {
   }
 
  private:
+  /// A scene too large for this machine's memory fails here, before the grid or a particle is
+  /// allocated (check_scene_fits: the particle count and the memory it would need).
+  static const SceneConfig& checked_size(const SceneConfig& cfg) {
+    check_scene_fits(cfg, estimated_particle_count(cfg), available_memory_bytes());
+    return cfg;
+  }
   /// The scene's kernel must be K (its h is checked against the model's by the constructor).
   static const SceneConfig& checked_kernel(const SceneConfig& cfg, const K&) {
     if (cfg.discretisation.kernel != K::name)
