@@ -121,11 +121,6 @@ SimulationOptions<2> simulation_options(const SceneConfig& cfg) {
 
 namespace {
 
-/// lattice_count in double: a scene's dx may make more points than an int holds.
-double lattice_points(Real lo, Real hi, Real dx) {
-  return std::max(0.0, std::floor((hi - lo) / dx + 1e-9));
-}
-
 double rectangle_points(const Vec2& lo, const Vec2& hi, Real dx) {
   return lattice_points(lo[0], hi[0], dx) * lattice_points(lo[1], hi[1], dx);
 }

@@ -8,9 +8,9 @@ namespace sph {
 
 namespace {
 
-/// Lattice points lo + (k + 1/2) dx inside [lo, hi] (a half-open count, robust to round-off).
+/// lattice_points as an int: the fill loops' count.
 int lattice_count(Real lo, Real hi, Real dx) {
-  return std::max(0, static_cast<int>(std::floor((hi - lo) / dx + 1e-9)));
+  return static_cast<int>(lattice_points(lo, hi, dx));
 }
 
 /// Walls take the first phase as their reference (density of dummy particles, EOS inverse).

@@ -3,6 +3,7 @@
 /// asked, with circular holes), tanks, solid wall rectangles and circular walls (pipes). A scene
 /// file's [[blocks]], [[walls]] and [[gates]] are filled by exactly these (scene/builder.hpp), so
 /// both ways give the same particles.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <sph/model/model.hpp>
@@ -43,6 +44,12 @@ struct Disc {
 /// inside one of the `holes` are left out.
 void add_fluid_blocks(Particles<2>& p, const Model<2>& model, const std::vector<FluidBlock>& blocks,
                       std::int32_t first_group = 0, const std::vector<Disc>& holes = {});
+
+/// Lattice points lo + (k + 1/2) dx inside [lo, hi] (a half-open count, robust to round-off),
+/// in double: a scene's dx may ask for more points than an int holds (estimated_particle_count).
+inline double lattice_points(Real lo, Real hi, Real dx) {
+  return std::max(0.0, std::floor((hi - lo) / dx + 1e-9));
+}
 
 /// Wall layers of a tank: `layers`, or the fewest of spacing dx that cover the support 2h [m].
 inline int tank_layers(Real h, Real dx, int layers) {

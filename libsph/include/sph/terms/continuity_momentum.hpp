@@ -240,8 +240,9 @@ void continuity_and_momentum(const CellGrid<D>& grid, Particles<D>& p, const K& 
               for (int k = 0; k < count; ++k) {
                 const Index j = nb.j[k];
                 const Real F = grad_factor(j, std::sqrt(nb.r2[k]));
-                const Real vdx = (vix - v[j][0]) * nb.dx[0][k] + (viy - v[j][1]) * nb.dx[1][k];
-                drho_v += m[j] / rho[j] * F * vdx;
+                const PairRecord& rj = rec[j];
+                const Real vdx = (vix - rj.v[0]) * nb.dx[0][k] + (viy - rj.v[1]) * nb.dx[1][k];
+                drho_v += rj.m / rj.rho * F * vdx;
               }
               return;
             }
