@@ -55,6 +55,7 @@ ROWS = [
     ("fraction_0.7", "suspension below a sediment fraction of 0.7",
      ["phases.sand.suspension_fraction=0.7"]),
     ("deck_0.1", "deck thickness 0.1 m", ["bridge.deck_thickness=0.1"]),
+    ("deck_0.2", "deck thickness 0.2 m", ["bridge.deck_thickness=0.2"]),
     ("downstream_12", "downstream length 12 m (no end-wall reflection at the deck by 10 s)",
      ["bridge.downstream_length=12.0"]),
     ("shields", "Shields surface-erosion threshold (d50 1.5 mm, Soulsby-Whitehouse)",
