@@ -4,7 +4,8 @@
 set -euo pipefail
 packages=(g++ cmake make git pkg-config libeigen3-dev libhdf5-dev libcli11-dev catch2 libfmt-dev
           libtomlplusplus-dev nlohmann-json3-dev clang-format python3 python3-numpy python3-matplotlib python3-h5py
-          slurm-wlm munge)  # slurm-wlm, munge: the scour_sweep job-array test (a private cluster)
+          slurm-wlm munge   # the scour_sweep job-array test (a private cluster)
+          paraview python3-paraview)  # pvpython: the XDMF reader test, scripts/render_velocity.py
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

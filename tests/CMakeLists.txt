@@ -32,6 +32,12 @@ endforeach()
 
 if(SPH_BUILD_APPS)
   add_subdirectory(cli)
+  # ParaView's XDMF readers on a run folder (needs pvpython: python3-paraview, scripts/install_deps.sh).
+  add_test(NAME "io: ParaView's XDMF readers (legacy, XDMF3 S and T) see every snapshot, N vertex cells, each field, ids as global ids"
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/visual/test_xdmf_paraview.sh $<TARGET_FILE:sph_run>
+      ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/xdmf_paraview)
+  set_tests_properties("io: ParaView's XDMF readers (legacy, XDMF3 S and T) see every snapshot, N vertex cells, each field, ids as global ids"
+    PROPERTIES LABELS cli ENVIRONMENT OMP_NUM_THREADS=1 TIMEOUT 120)
   # Bit-identity: the reference cases' outputs against stored checksums (tests/regression/).
   foreach(case dam_break zech bridge)
     set(name "regression: ${case} outputs byte-identical to tests/regression/checksums.sha256")
@@ -49,3 +55,4 @@ set_tests_properties("structure: core free of physics, no apps/ in libsph, files
 add_test(NAME "format: every C++ file follows .clang-format"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format/check_format.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties("format: every C++ file follows .clang-format" PROPERTIES LABELS format)
+

@@ -23,7 +23,7 @@ check() {  # name, expected step, names a particle (1/0), text the message must 
     { echo "FAIL $name: message does not name step $step"; cat "$work/$name.log"; fail=1; }
   grep -qF -- "$expect" "$work/$name.log" ||
     { echo "FAIL $name: message lacks '$expect'"; cat "$work/$name.log"; fail=1; }
-  [ "$particle" -eq 0 ] || grep -q "particle [0-9]* (row [0-9]* of failed_state.h5; .*, phase .*) at x = (" "$work/$name.log" ||
+  [ "$particle" -eq 0 ] || grep -q "particle [0-9]* (row [0-9]* of failed_state.h5, id [0-9]*; .*, phase .*) at x = (" "$work/$name.log" ||
     { echo "FAIL $name: message does not name the particle"; cat "$work/$name.log"; fail=1; }
   [ "$(grep -c . "$work/$name.log")" -eq 1 ] || { echo "FAIL $name: more than one line"; cat "$work/$name.log"; fail=1; }
   if $py -c "import h5py" 2> /dev/null; then

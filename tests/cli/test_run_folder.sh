@@ -23,11 +23,18 @@ files = sorted(glob.glob(sys.argv[1] + "/snapshot_*.h5"))
 for f in files:
     h = h5py.File(f, "r")
     n = h["x"].shape[0]
-    assert h["x"].shape == (n, 2) and h["v"].shape == (n, 2), f
+    assert h["x"].shape == (n, 2) and h["v"].shape == (n, 3) and not h["v"][:, 2].any(), f
     for k in ("rho", "p", "phase", "kind"):
         assert h[k].shape == (n,), (f, k)
     assert h["kind"].dtype.kind == "i" and set(h["kind"][:]) <= {0, 1}
     assert "time" in h.attrs
+    # Units on every dataset, the phase names, one vertex per particle, ids 0 ... N-1 (nothing
+    # is removed in this scene, so every particle keeps the id it was created with).
+    assert h["x"].attrs["units"] == b"m" and h["v"].attrs["units"] == b"m/s", f
+    assert h["rho"].attrs["units"] == b"kg/m^3" and h["p"].attrs["units"] == b"Pa", f
+    assert h.attrs["time_units"] == b"s" and len(h.attrs["phase_names"]) >= 1, f
+    assert (h["connectivity"][:] == range(n)).all(), f
+    assert sorted(h["id"][:]) == list(range(n)), f
 t = [h5py.File(f, "r").attrs["time"] for f in files]
 assert t == sorted(t) and t[0] == 0.0, t
 print("ok:", len(files), "snapshots, times", t[0], "...", t[-1], "s")

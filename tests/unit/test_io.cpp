@@ -292,6 +292,7 @@ TEST_CASE("XDMF series lists every snapshot with its time and datasets", "[io]")
   CHECK(count(doc, "</Grid>") == 3);
   CHECK(count(doc, "<Time ") == 2);
   CHECK(count(doc, "TopologyType=\"Polyvertex\" NumberOfElements=\"3\"") == 2);
+  CHECK(count(doc, ".h5:/connectivity</DataItem>") == 2);  // one vertex cell per particle
   CHECK(count(doc, "<Geometry GeometryType=\"XY\">") == 2);
   CHECK(count(doc, "<Attribute ") == 8);  // v, rho, kind, pair per grid; x is the geometry
   CHECK(count(doc, "<Attribute Name=\"x\"") == 0);
@@ -333,6 +334,31 @@ TEST_CASE("XDMF add refuses fields without 2-D positions and leaves the file alo
                   std::runtime_error);
 }
 
+TEST_CASE("snapshot carries units, phase names, a vertex per particle and 2D vectors as 3D",
+          "[io]") {
+  TempDir dir("meta");
+  const std::string path = dir.file("s.h5");
+  Sample s;
+  auto views = s.views();
+  views[0].units = "m";
+  views[1].units = "m/s";
+  views[1].vector = true;  // v: written as N x 3 with z = 0
+  views[0].vector = true;  // x stays N x 2: the XY geometry
+  write_snapshot(path, 1.5, 7, 3, views, {"water", "sand"});
+  const Snapshot r = read_snapshot(path);
+  CHECK(r.phase_names == std::vector<std::string>{"water", "sand"});
+  CHECK(r.units.at("x") == "m");
+  CHECK(r.units.at("v") == "m/s");
+  CHECK(r.units.count("rho") == 0);  // no units given, none written
+  CHECK(r.components.at("x") == 2);
+  REQUIRE(r.components.at("v") == 3);
+  CHECK(r.f64.at("v") == std::vector<double>{1, 2, 0, 3, 4, 0, 5, 6, 0});
+  CHECK(r.i32.count("connectivity") == 0);  // the writer's own dataset is not a field
+  std::vector<FieldView> clash = s.views();
+  clash.push_back({"connectivity", DType::i32, 1, s.kind.data()});
+  CHECK_THROWS_AS(write_snapshot(dir.file("c.h5"), 0, 0, 3, clash), std::invalid_argument);
+}
+
 TEST_CASE("XDMF references resolve to matching HDF5 datasets (python check)", "[io]") {
   if (!python_h5py_available()) {
     WARN("/usr/bin/python3 with h5py not available; skipping");
@@ -359,7 +385,9 @@ assert [float(g.find('Time').get('Value')) for g in grids] == [0.0, 0.5]
 for g in grids:
     n = int(g.find('Topology').get('NumberOfElements'))
     items = g.findall('.//DataItem')
-    assert len(items) == 5
+    assert len(items) == 6  # the connectivity, x and four attributes
+    topo = g.find('Topology/DataItem')
+    assert topo.text.strip().endswith(':/connectivity') and topo.get('NumberType') == 'Int'
     for it in items:
         fname, dset = it.text.strip().split(':')
         with h5py.File(os.path.join(os.path.dirname(xdmf), fname), 'r') as f:

@@ -113,6 +113,43 @@ TEST_CASE("a gate holds the water until t = 0, then is removed", "[scene]") {
   CHECK(xmax > 0.25);  // released: the front has run out past the gate
 }
 
+TEST_CASE("particle ids follow their particles through sorting and removal", "[scene]") {
+  const auto cfg = parse_scene_config(gated_scene, "gated scene");
+  Simulation<2, CubicSpline<2>> sim(cfg, CubicSpline<2>(cfg.h()));
+  const auto& p = sim.particles();
+  const Index n0 = p.size();
+  // What each id was created as: its group, mass (rho dx^2 varies with depth) and position.
+  std::vector<std::int32_t> group0(n0);
+  std::vector<Real> m0(n0);
+  std::vector<Vec2> x0(n0);
+  std::vector<std::int32_t> ids(p.id.begin(), p.id.end());
+  std::sort(ids.begin(), ids.end());
+  for (Index i = 0; i < n0; ++i) REQUIRE(ids[i] == i);  // 0 ... N-1, each once (already sorted)
+  for (Index i = 0; i < n0; ++i) {
+    group0[p.id[i]] = p.group[i];
+    m0[p.id[i]] = p.m[i];
+    x0[p.id[i]] = p.x[i];
+  }
+  CHECK(p.next_id() == n0);
+  while (sim.time() < cfg.time.end) sim.step(cfg.time.end);  // Morton sorts, the gate removed
+  REQUIRE(p.size() == n0 - 75);
+  std::vector<int> seen(n0, 0);
+  Index walls_in_place = 0;
+  for (Index i = 0; i < p.size(); ++i) {
+    const std::int32_t id = p.id[i];
+    REQUIRE((id >= 0 && id < n0));
+    ++seen[id];
+    CHECK(p.group[i] == group0[id]);
+    CHECK(p.m[i] == m0[id]);
+    if (p.is_wall(i)) walls_in_place += p.x[i] == x0[id];  // walls stand still
+  }
+  CHECK(std::count(seen.begin(), seen.end(), 1) == n0 - 75);  // each survivor once
+  for (Index id = 0; id < n0; ++id)
+    if (group0[id] == gate_group(cfg, 0)) CHECK(seen[id] == 0);  // the gate's ids are gone
+  CHECK(walls_in_place == p.size() - 200);
+  CHECK(p.next_id() == n0);  // removal gives no id back
+}
+
 TEST_CASE("pair forces conserve momentum between fluid particles", "[scene]") {
   // Fluid only, no gravity, no walls, random velocities: the total momentum rate is zero to
   // round-off because every pair term is antisymmetric (pressure, Morris viscosity, AV).

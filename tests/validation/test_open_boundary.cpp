@@ -181,16 +181,25 @@ TEST_CASE(
     const auto& p = sim.particles();
     for (Index i = 0; i < p.size(); ++i)
       out.insert(out.end(), {p.x[i][0], p.x[i][1], p.v[i][0], p.v[i][1], p.rho[i], Real(p.kind[i]),
-                             Real(p.group[i])});
+                             Real(p.group[i]), Real(p.id[i])});
     out.push_back(Real(sim.open_boundaries().counters()[0].entered));
+    out.push_back(Real(p.next_id()));
     return out;
   };
   const auto run = [&](int threads, bool restart) {
     omp_set_num_threads(threads);
     auto sim = channel(c);
+    const Index n0 = sim.particles().size();
     while (sim.time() < t_save) sim.step(t_save);
     if (!restart) {
       while (sim.time() < t_end) sim.step(t_end);
+      // Every id once; the inflow's particles numbered on from the initial ones.
+      const auto& p = sim.particles();
+      std::vector<std::int32_t> ids(p.id.begin(), p.id.end());
+      std::sort(ids.begin(), ids.end());
+      CHECK(std::adjacent_find(ids.begin(), ids.end()) == ids.end());
+      CHECK(p.next_id() == n0 + sim.open_boundaries().counters()[0].entered);
+      CHECK(ids.back() < p.next_id());
       return state(sim);
     }
     io::CheckpointData d;

@@ -4,6 +4,7 @@
 #include <hdf5.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdint>
 #include <cstdio>
@@ -178,6 +179,28 @@ void write_scalar_attribute(hid_t loc, const char* name, hid_t file_type, hid_t 
   }
 }
 
+/// Attribute `name` of `loc`: the strings as one fixed-length string type (a scalar for one
+/// string, a 1D array otherwise), null-terminated, so every reader (h5py, ParaView) shows text.
+void write_string_attribute(hid_t loc, const char* name, const std::vector<std::string>& values,
+                            bool scalar, const std::string& path) {
+  std::size_t width = 1;
+  for (const auto& v : values) width = std::max(width, v.size() + 1);
+  Type type(H5Tcopy(H5T_C_S1));
+  if (!type.valid() || H5Tset_size(type.get(), width) < 0 ||
+      H5Tset_strpad(type.get(), H5T_STR_NULLTERM) < 0)
+    fail("write_snapshot", path, std::string("string type of attribute '") + name + "'");
+  const hsize_t dims[1] = {static_cast<hsize_t>(values.size())};
+  Space space(scalar ? H5Screate(H5S_SCALAR) : H5Screate_simple(1, dims, nullptr));
+  if (!space.valid()) fail("write_snapshot", path, std::string("attribute '") + name + "'");
+  std::vector<char> buf(width * values.size(), '\0');
+  for (std::size_t k = 0; k < values.size(); ++k)
+    std::copy(values[k].begin(), values[k].end(), buf.begin() + static_cast<long>(k * width));
+  Attribute attr(H5Acreate2(loc, name, type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT));
+  if (!attr.valid() || H5Awrite(attr.get(), type.get(), buf.data()) < 0) {
+    fail("write_snapshot", path, std::string("cannot write attribute '") + name + "'");
+  }
+}
+
 void write_dataset(hid_t file, const FieldView& f, Index n, const std::string& path) {
   const hsize_t dims[2] = {static_cast<hsize_t>(n), static_cast<hsize_t>(f.components)};
   const int rank = f.components == 1 ? 1 : 2;
@@ -199,6 +222,7 @@ void write_dataset(hid_t file, const FieldView& f, Index n, const std::string& p
   if (n > 0 && H5Dwrite(ds.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, f.data) < 0) {
     fail("write_snapshot", path, "cannot write dataset '" + f.name + "'");
   }
+  if (!f.units.empty()) write_string_attribute(ds.get(), "units", {f.units}, true, path);
   if (!ds.close()) fail("write_snapshot", path, "cannot close dataset '" + f.name + "'");
 }
 
@@ -218,6 +242,29 @@ T read_scalar_attribute(hid_t loc, const char* name, hid_t mem_type, const std::
     fail("read_snapshot", path, std::string("cannot read attribute '") + name + "'");
   }
   return value;
+}
+
+/// The strings of attribute `name` of `loc` (fixed-length, as written above); empty if absent.
+std::vector<std::string> read_string_attribute(hid_t loc, const char* name,
+                                               const std::string& path) {
+  if (H5Aexists(loc, name) <= 0) return {};
+  Attribute attr(H5Aopen(loc, name, H5P_DEFAULT));
+  Type type(attr.valid() ? H5Aget_type(attr.get()) : H5I_INVALID_HID);
+  Space space(attr.valid() ? H5Aget_space(attr.get()) : H5I_INVALID_HID);
+  if (!type.valid() || !space.valid() || H5Tget_class(type.get()) != H5T_STRING ||
+      H5Tis_variable_str(type.get()) != 0)
+    fail("read_snapshot", path, std::string("attribute '") + name + "' is not fixed-length text");
+  const std::size_t width = H5Tget_size(type.get());
+  const auto count = static_cast<std::size_t>(H5Sget_simple_extent_npoints(space.get()));
+  std::vector<char> buf(width * count + 1, '\0');
+  if (H5Aread(attr.get(), type.get(), buf.data()) < 0)
+    fail("read_snapshot", path, std::string("cannot read attribute '") + name + "'");
+  std::vector<std::string> out;
+  for (std::size_t k = 0; k < count; ++k) {
+    const char* b = buf.data() + k * width;
+    out.emplace_back(b, std::find(b, b + width, '\0'));
+  }
+  return out;
 }
 
 /// Reads dataset `name` (already opened as `ds`) into `snap`; the first one sets snap.n.
@@ -267,13 +314,24 @@ void read_dataset(hid_t ds, const std::string& name, const std::string& path, Sn
     fail("read_snapshot", path, "dataset '" + name + "' is neither float nor integer");
   }
   snap.components[name] = static_cast<int>(cols);
+  const auto units = read_string_attribute(ds, "units", path);
+  if (!units.empty()) snap.units[name] = units.front();
 }
 
 }  // namespace
 
 void write_snapshot(const std::string& path, double time, long step, Index n,
-                    const std::vector<FieldView>& fields) {
+                    const std::vector<FieldView>& fields,
+                    const std::vector<std::string>& phase_names) {
   check_fields(path, n, fields);
+  for (const auto& f : fields)
+    if (f.name == kConnectivity)
+      throw std::invalid_argument("write_snapshot: dataset name '" + f.name +
+                                  "' is the writer's own (file '" + path + "')");
+  // One vertex cell per particle: the XDMF's Polyvertex topology reads its connectivity here.
+  std::vector<std::int32_t> vertices(static_cast<std::size_t>(n));
+  for (Index i = 0; i < n; ++i) vertices[static_cast<std::size_t>(i)] = i;
+  const FieldView connectivity{kConnectivity, DType::i32, 1, vertices.data(), ""};
   ErrorSilencer silence;
   const std::string tmp = path + ".tmp";
   {
@@ -284,7 +342,25 @@ void write_snapshot(const std::string& path, double time, long step, Index n,
     write_scalar_attribute(file.get(), "time", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &time, path);
     const std::int64_t step64 = step;
     write_scalar_attribute(file.get(), "step", H5T_STD_I64LE, H5T_NATIVE_INT64, &step64, path);
-    for (const auto& f : fields) write_dataset(file.get(), f, n, path);
+    write_string_attribute(file.get(), "time_units", {"s"}, true, path);
+    if (!phase_names.empty())
+      write_string_attribute(file.get(), "phase_names", phase_names, false, path);
+    std::vector<double> padded;  // a 2D vector as 3D (written_components)
+    for (const auto& f : fields) {
+      if (written_components(f) == f.components) {
+        write_dataset(file.get(), f, n, path);
+        continue;
+      }
+      const auto* src = static_cast<const double*>(f.data);
+      padded.assign(3 * static_cast<std::size_t>(n), 0.0);
+      for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i)
+        std::copy(src + 2 * i, src + 2 * i + 2, padded.begin() + static_cast<long>(3 * i));
+      FieldView as3 = f;
+      as3.components = 3;
+      as3.data = padded.data();
+      write_dataset(file.get(), as3, n, path);
+    }
+    write_dataset(file.get(), connectivity, n, path);
 
     if (H5Fflush(file.get(), H5F_SCOPE_GLOBAL) < 0) fail("write_snapshot", path, "flush failed");
     if (!file.close()) fail("write_snapshot", path, "closing '" + tmp + "' failed");
@@ -308,6 +384,7 @@ Snapshot read_snapshot(const std::string& path) {
   snap.time = read_scalar_attribute<double>(file.get(), "time", H5T_NATIVE_DOUBLE, path);
   snap.step = static_cast<long>(
       read_scalar_attribute<std::int64_t>(file.get(), "step", H5T_NATIVE_INT64, path));
+  snap.phase_names = read_string_attribute(file.get(), "phase_names", path);
 
   H5G_info_t info;
   if (H5Gget_info(file.get(), &info) < 0) fail("read_snapshot", path, "cannot list root group");
@@ -324,6 +401,7 @@ Snapshot read_snapshot(const std::string& path) {
     Object obj(H5Oopen(file.get(), name.c_str(), H5P_DEFAULT));
     if (!obj.valid()) fail("read_snapshot", path, "cannot open object '" + name + "'");
     if (H5Iget_type(obj.get()) != H5I_DATASET) continue;  // groups etc. are not fields
+    if (name == kConnectivity) continue;                  // the writer's own, not a field
     read_dataset(obj.get(), name, path, snap, first);
     first = false;
   }

@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
+#include <sph/io/hdf5_snapshot.hpp>
 #include <sph/io/text_output.hpp>
 #include <sph/io/xdmf.hpp>
 #include <stdexcept>
@@ -46,8 +47,10 @@ std::string time_text(double t) {
   return std::string(buf, r.ptr);
 }
 
-/// The XDMF attribute type of a per-particle field with `c` components.
-const char* attribute_type(int c) {
+/// The XDMF attribute type of per-particle field `name` with `c` components (the persistent
+/// particle number is the readers' global id).
+const char* attribute_type(const std::string& name, int c) {
+  if (name == "id" && c == 1) return "GlobalId";
   if (c == 1) return "Scalar";
   if (c == 2 || c == 3) return "Vector";
   return "Matrix";  // e.g. a 2x2 tensor stored as 4 values per particle
@@ -85,7 +88,7 @@ void XdmfSeries::add(const std::string& h5_file, double time, Index n,
     if (f.components < 1) {
       throw std::invalid_argument("XDMF '" + path_ + "': field '" + f.name + "' has no components");
     }
-    e.fields.emplace_back(f.name, f.components);
+    e.fields.emplace_back(f.name, written_components(f));
     e.types.push_back(f.type);
   }
   entries_.push_back(std::move(e));
@@ -110,8 +113,12 @@ void XdmfSeries::write() const {
     const std::string grid_name = std::filesystem::path(e.file).stem().string();
     s += "      <Grid Name=\"" + xml_escape(grid_name) + "\" GridType=\"Uniform\">\n";
     s += "        <Time Value=\"" + time_text(e.time) + "\"/>\n";
+    // One vertex cell per particle, with explicit connectivity: readers that build cells from
+    // the topology's data (ParaView's XDMF3 readers) show N cells, not none.
     s += "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" + n +
-         "\" NodesPerElement=\"1\"/>\n";
+         "\" NodesPerElement=\"1\">\n";
+    s += "          " + data_item(e.file, kConnectivity, e.n, 1, DType::i32) + "\n";
+    s += "        </Topology>\n";
     s += "        <Geometry GeometryType=\"XY\">\n";
     s += "          " + data_item(e.file, "x", e.n, 2, DType::f64) + "\n";
     s += "        </Geometry>\n";
@@ -119,7 +126,7 @@ void XdmfSeries::write() const {
       const auto& [name, components] = e.fields[i];
       if (name == "x") continue;  // the geometry
       s += "        <Attribute Name=\"" + xml_escape(name) + "\" AttributeType=\"" +
-           attribute_type(components) + "\" Center=\"Node\">\n";
+           attribute_type(name, components) + "\" Center=\"Node\">\n";
       s += "          " + data_item(e.file, name, e.n, components, e.types[i]) + "\n";
       s += "        </Attribute>\n";
     }

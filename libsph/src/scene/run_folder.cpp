@@ -145,7 +145,8 @@ void RunFolder::snapshot(const StepState& s, const Particles<2>& p) {
   last_snapshot_time_ = s.time;
   const std::string name = fmt::format("snapshot_{:06d}.h5", snap_++);
   const auto views = p.registry().output_views();
-  io::write_snapshot((fs::path(dir_) / name).string(), s.time, s.step, p.size(), views);
+  io::write_snapshot((fs::path(dir_) / name).string(), s.time, s.step, p.size(), views,
+                     cfg_.phase_names());
   snapshot_times_.push_back(s.time);
   snapshot_sizes_.push_back(p.size());
   xdmf_->add(name, s.time, p.size(), views);

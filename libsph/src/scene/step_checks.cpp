@@ -43,9 +43,9 @@ std::string StepChecks::describe(const Particles<2>& p, Index i) const {
   const std::string phase =
       ph >= 0 && ph < static_cast<int>(cfg_.phases.size()) ? cfg_.phases[ph].name : "?";
   return fmt::format(
-      "particle {} (row {} of failed_state.h5; {}, phase {}, group {}) at x = ({:.6g}, {:.6g}) "
-      "m, v = ({:.4g}, {:.4g}) m/s, rho = {:.6g} kg/m^3",
-      i, i,
+      "particle {} (row {} of failed_state.h5, id {}; {}, phase {}, group {}) at x = ({:.6g}, "
+      "{:.6g}) m, v = ({:.4g}, {:.4g}) m/s, rho = {:.6g} kg/m^3",
+      i, i, p.id[i],
       p.is_fluid(i)  ? "fluid"
       : p.is_wall(i) ? "wall"
                      : "buffer",
@@ -55,7 +55,8 @@ std::string StepChecks::describe(const Particles<2>& p, Index i) const {
 void StepChecks::fail(const Particles<2>& p, const StepState& s, RunFolder& folder,
                       const std::string& what) const {
   const std::string path = (std::filesystem::path(dir_) / "failed_state.h5").string();
-  io::write_snapshot(path, s.time, s.step, p.size(), p.registry().output_views());
+  io::write_snapshot(path, s.time, s.step, p.size(), p.registry().output_views(),
+                     cfg_.phase_names());
   const std::string msg = fmt::format(
       "numerical failure at step {}, t = {:.9g} s (last dt = {:.4g} s, limited by {}): {}; the "
       "state is in {}",

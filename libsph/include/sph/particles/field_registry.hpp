@@ -23,8 +23,10 @@ enum class FieldRole { persistent, scratch };
 
 class FieldRegistry {
  public:
+  /// `units`: the SI units of the values, written with them (an HDF5 attribute of the dataset).
   template <class T>
-  void add(std::string name, std::vector<T>& field, FieldRole role, bool output) {
+  void add(std::string name, std::vector<T>& field, FieldRole role, bool output,
+           std::string units = "1") {
     Entry e;
     e.name = std::move(name);
     e.role = role;
@@ -47,7 +49,11 @@ class FieldRegistry {
     e.bytes = [&field]() {
       return std::pair<void*, std::size_t>(field.data(), field.size() * sizeof(T));
     };
-    e.view = [&field, nm = e.name]() { return view_of(nm, field); };
+    e.view = [&field, nm = e.name, u = std::move(units)]() {
+      io::FieldView v = view_of(nm, field);
+      v.units = u;
+      return v;
+    };
     entries_.push_back(std::move(e));
   }
 
@@ -131,6 +137,7 @@ class FieldRegistry {
       static_assert(std::is_same_v<typename T::Scalar, Real>);
       v.type = io::DType::f64;
       v.components = static_cast<int>(T::SizeAtCompileTime);
+      v.vector = T::ColsAtCompileTime == 1;
     }
     return v;
   }

@@ -21,6 +21,10 @@ class Particles {
       phase;               ///< index into the scene's phases (walls: their reference phase)
   std::vector<Kind> kind;  ///< fluid or wall
   std::vector<std::int32_t> group;  ///< which scene object (block, wall, gate) created it
+  /// A particle's own number, 0, 1, 2, ... in the order particles were created: it moves with the
+  /// particle through sorting and removal, is checkpointed, and is never given twice (a particle
+  /// an inflow appends gets the next one), so a particle can be followed between snapshots.
+  std::vector<std::int32_t> id;
 
   // Rates and saved stage state (scratch).
   std::vector<Vec<D>> a;       ///< acceleration dv/dt [m/s^2]
@@ -51,39 +55,40 @@ class Particles {
   std::vector<Index> list_slot;
 
   Particles() {
-    reg_.add("x", x, FieldRole::persistent, true);
-    reg_.add("v", v, FieldRole::persistent, true);
-    reg_.add("rho", rho, FieldRole::persistent, true);
-    reg_.add("p", p, FieldRole::persistent, true);
-    reg_.add("m", m, FieldRole::persistent, true);
+    reg_.add("x", x, FieldRole::persistent, true, "m");
+    reg_.add("v", v, FieldRole::persistent, true, "m/s");
+    reg_.add("rho", rho, FieldRole::persistent, true, "kg/m^3");
+    reg_.add("p", p, FieldRole::persistent, true, "Pa");
+    reg_.add("m", m, FieldRole::persistent, true, "kg/m");  // per metre of width (2D)
     reg_.add("phase", phase, FieldRole::persistent, true);
     reg_.add("kind", kind, FieldRole::persistent, true);
     reg_.add("group", group, FieldRole::persistent, true);
-    reg_.add("a", a, FieldRole::scratch, false);
-    reg_.add("drho", drho, FieldRole::scratch, false);
-    reg_.add("x0", x0, FieldRole::scratch, false);
-    reg_.add("v0", v0, FieldRole::scratch, false);
-    reg_.add("rho0", rho0, FieldRole::scratch, false);
+    reg_.add("id", id, FieldRole::persistent, true);
+    reg_.add("a", a, FieldRole::scratch, false, "m/s^2");
+    reg_.add("drho", drho, FieldRole::scratch, false, "kg/m^3/s");
+    reg_.add("x0", x0, FieldRole::scratch, false, "m");
+    reg_.add("v0", v0, FieldRole::scratch, false, "m/s");
+    reg_.add("rho0", rho0, FieldRole::scratch, false, "kg/m^3");
   }
   Particles(const Particles&) = delete;  // the registry holds references to the members
   Particles& operator=(const Particles&) = delete;
 
-  void enable_stress() { enable(tau, "tau", tau_on_); }
+  void enable_stress() { enable(tau, "tau", tau_on_, "Pa"); }
   /// Dummy-particle walls: ghost velocity (scratch) and the wall geometry (persistent).
   void enable_wall_velocity() {
     if (vw_on_) return;
     reg_.add("wall_normal", wall_normal, FieldRole::persistent, false);
-    reg_.add("wall_depth", wall_depth, FieldRole::persistent, false);
+    reg_.add("wall_depth", wall_depth, FieldRole::persistent, false, "m");
     wall_normal.resize(size(), Vec<D>::Zero());
     wall_depth.resize(size(), 0);
     reg_.add("wall_ratio", wall_ratio, FieldRole::scratch, false);
-    enable(vw, "vw", vw_on_);
+    enable(vw, "vw", vw_on_, "m/s");
   }
   bool has_stress() const noexcept { return tau_on_; }
   /// Per-particle apparent viscosity, written to snapshots as "eta".
   void enable_apparent_viscosity() {
     if (eta_on_) return;
-    reg_.add("eta", eta, FieldRole::scratch, true);
+    reg_.add("eta", eta, FieldRole::scratch, true, "Pa s");
     eta_on_ = true;
     resize_scratch();
   }
@@ -91,7 +96,7 @@ class Particles {
   /// Per-particle effective pressure p' that sets the yield stress, written as "p_eff".
   void enable_effective_pressure() {
     if (peff_on_) return;
-    reg_.add("p_eff", p_eff, FieldRole::scratch, true);
+    reg_.add("p_eff", p_eff, FieldRole::scratch, true, "Pa");
     peff_on_ = true;
     resize_scratch();
   }
@@ -99,7 +104,7 @@ class Particles {
   /// Per-particle smoothing length (evolving h), written as "h".
   void enable_smoothing_length() {
     if (h_on_) return;
-    reg_.add("h", h, FieldRole::scratch, true);
+    reg_.add("h", h, FieldRole::scratch, true, "m");
     h_on_ = true;
     resize_scratch();
   }
@@ -109,7 +114,7 @@ class Particles {
   /// checks that wall particles follow x_ref + v t.
   void enable_reference_position() {
     if (xref_on_) return;
-    reg_.add("x_ref", x_ref, FieldRole::persistent, false);
+    reg_.add("x_ref", x_ref, FieldRole::persistent, false, "m");
     x_ref = x;
     xref_on_ = true;
   }
@@ -117,7 +122,7 @@ class Particles {
   /// The Verlet list's reference fields (not written to snapshots); the grid fills them.
   void enable_neighbor_list() {
     if (list_on_) return;
-    reg_.add("x_list", x_list, FieldRole::persistent, false);
+    reg_.add("x_list", x_list, FieldRole::persistent, false, "m");
     reg_.add("list_slot", list_slot, FieldRole::persistent, false);
     x_list.resize(size(), Vec<D>::Zero());
     list_slot.assign(size(), -1);
@@ -127,7 +132,7 @@ class Particles {
   /// Implicit viscosity: the viscous acceleration of the last solve, zero at the start.
   void enable_implicit_viscosity() {
     if (avisc_on_) return;
-    reg_.add("a_visc", a_visc, FieldRole::persistent, false);
+    reg_.add("a_visc", a_visc, FieldRole::persistent, false, "m/s^2");
     a_visc.resize(size(), Vec<D>::Zero());
     avisc_on_ = true;
   }
@@ -156,6 +161,7 @@ class Particles {
     phase.push_back(ph);
     kind.push_back(k);
     group.push_back(grp);
+    id.push_back(next_id_++);
     if (vw_on_) {
       wall_normal.push_back(Vec<D>::Zero());
       wall_depth.push_back(0);
@@ -194,15 +200,20 @@ class Particles {
     return removed;
   }
 
+  /// The id the next appended particle gets (one more than any given so far).
+  std::int32_t next_id() const noexcept { return next_id_; }
+  /// Restart only: the counter as it was saved.
+  void restore_next_id(std::int32_t next) noexcept { next_id_ = next; }
+
   const FieldRegistry& registry() const noexcept { return reg_; }
   /// Restart only: the registry that resizes and fills every field (FieldRegistry::restore_bytes).
   FieldRegistry& registry_for_restart() noexcept { return reg_; }
 
  private:
   template <class T>
-  void enable(std::vector<T>& f, const char* name, bool& flag) {
+  void enable(std::vector<T>& f, const char* name, bool& flag, const char* units) {
     if (flag) return;
-    reg_.add(name, f, FieldRole::scratch, false);
+    reg_.add(name, f, FieldRole::scratch, false, units);
     flag = true;
     resize_scratch();
   }
@@ -225,7 +236,8 @@ class Particles {
     }
   }
   FieldRegistry reg_;
-  std::vector<Index> keep_;  // erase_if's kept indices
+  std::int32_t next_id_ = 0;  // the id of the next particle appended
+  std::vector<Index> keep_;   // erase_if's kept indices
   bool tau_on_ = false, vw_on_ = false, eta_on_ = false, peff_on_ = false, h_on_ = false,
        xref_on_ = false, avisc_on_ = false, carried_on_ = false, list_on_ = false;
 };

@@ -273,6 +273,12 @@ struct SceneConfig {
   std::string physics_json;
 
   Real h() const noexcept { return discretisation.h_over_dx * discretisation.dx; }
+  /// The phases' names, phase k's at k (the snapshots' `phase_names` attribute).
+  std::vector<std::string> phase_names() const {
+    std::vector<std::string> names;
+    for (const auto& ph : phases) names.push_back(ph.name);
+    return names;
+  }
   int phase_index(std::string_view name) const noexcept {
     for (std::size_t k = 0; k < phases.size(); ++k)
       if (phases[k].name == name) return static_cast<int>(k);

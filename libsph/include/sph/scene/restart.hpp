@@ -47,6 +47,7 @@ void save_simulation(io::CheckpointData& d, const Sim& sim) {
   }
   const auto& p = sim.particles();
   d.put("particles.count", p.size());
+  d.put("particles.next_id", p.next_id());
   p.registry().for_each_bytes([&](const std::string& name, const void* data, std::size_t bytes) {
     d.put_bytes("field." + name, data, bytes);
   });
@@ -70,6 +71,11 @@ void restore_simulation(const io::CheckpointData& d, Sim& sim) {
                                ", which this scene does not register");
   p.registry_for_restart().restore_bytes(n, [&](const std::string& name, void* data,
                                                 std::size_t bytes) {
+    if (name == "id" && !d.has("field.id")) {  // a checkpoint of a build before ids: number them
+      auto* id = static_cast<std::int32_t*>(data);
+      for (Index i = 0; i < n; ++i) id[i] = static_cast<std::int32_t>(i);
+      return;
+    }
     const auto& b = d.bytes("field." + name);
     if (b.size() != bytes)
       throw std::runtime_error("checkpoint '" + d.source + "': field '" + name + "' has " +
@@ -77,6 +83,8 @@ void restore_simulation(const io::CheckpointData& d, Sim& sim) {
                                std::to_string(bytes) + " for " + std::to_string(n) + " particles");
     if (bytes) std::memcpy(data, b.data(), bytes);
   });
+  p.restore_next_id(d.has("particles.next_id") ? d.get<std::int32_t>("particles.next_id")
+                                               : static_cast<std::int32_t>(n));
   ViscousTotals v;
   v.solves = d.get<long>("viscous.solves");
   v.iterations = d.get<long>("viscous.iterations");
