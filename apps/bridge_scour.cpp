@@ -38,10 +38,7 @@
 #include "common/bridge_template.hpp"
 #include "common/command_line.hpp"
 #include "common/json.hpp"
-
-#ifndef SPH_SOURCE_DIR
-#define SPH_SOURCE_DIR "."
-#endif
+#include "common/resources.hpp"
 
 namespace {
 
@@ -56,7 +53,7 @@ constexpr Real kReportTimes[] = {1.8, 5.0, 10.0, 15.0, 20.0};
 constexpr Real kMeanWindow = 1.0;
 
 struct Options {
-  std::string config = std::string(SPH_SOURCE_DIR) + "/configs/bridge_scour.toml";
+  std::string config = sph::apps::resource_path("configs/bridge_scour.toml");
   std::string output = "out/bridge_scour";
   std::vector<std::string> sets;
   int threads = 0;
@@ -580,7 +577,7 @@ int main(int argc, char** argv) {
   }
   if (rc == 0) {
     const std::string cmd = fmt::format("/usr/bin/python3 {}/scripts/plot_bridge.py {} > /dev/null",
-                                        SPH_SOURCE_DIR, opt.output);
+                                        sph::apps::resource_dir().string(), opt.output);
     if (std::system(cmd.c_str()) != 0)
       fmt::print(stderr, "bridge_scour: warning: plotting failed ({}); the data are written\n",
                  cmd);

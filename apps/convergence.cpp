@@ -38,15 +38,12 @@
 #include "common/bridge_template.hpp"
 #include "common/command_line.hpp"
 #include "common/json.hpp"
+#include "common/resources.hpp"
 #include "common/table.hpp"
 #include "convergence/dp_list.hpp"
 #include "convergence/measure.hpp"
 #include "sweep/app_helpers.hpp"
 #include "sweep/subprocess.hpp"
-
-#ifndef SPH_SOURCE_DIR
-#define SPH_SOURCE_DIR "."
-#endif
 
 namespace {
 
@@ -122,7 +119,7 @@ struct Run {
 CaseDef make_case(const Options& opt) {
   CaseDef c;
   c.name = opt.case_name;
-  const std::string src = SPH_SOURCE_DIR;
+  const std::string src = sph::apps::resource_dir().string();
   c.app = c.name == "dam_break" ? "sph_run" : "bridge_scour";
   c.scene = opt.config.empty() ? src + "/configs/" + c.name + ".toml" : opt.config;
   std::vector<std::string> sets = opt.sets;
@@ -802,8 +799,7 @@ int main(int argc, char** argv) {
           fmt::print("  FAILED: {} (dp = {} m): {}\n", r.folder, shortest(r.dp), r.reason);
     }
     const std::vector<std::string> plot = {
-        "/usr/bin/python3", std::string(SPH_SOURCE_DIR) + "/scripts/plot_convergence.py",
-        out.string()};
+        "/usr/bin/python3", sph::apps::resource_path("scripts/plot_convergence.py"), out.string()};
     if (sweep::run_quietly(plot) != 0)
       fmt::print(stderr, "convergence: warning: plotting failed ({} {} {}); the data are written\n",
                  plot[0], plot[1], plot[2]);

@@ -33,16 +33,13 @@
 #include "common/bridge_template.hpp"
 #include "common/command_line.hpp"
 #include "common/json.hpp"
+#include "common/resources.hpp"
 #include "common/table.hpp"
 #include "sweep/app_helpers.hpp"
 #include "sweep/case_state.hpp"
 #include "sweep/merge.hpp"
 #include "sweep/subprocess.hpp"
 #include "sweep/sweep_config.hpp"
-
-#ifndef SPH_SOURCE_DIR
-#define SPH_SOURCE_DIR "."
-#endif
 
 namespace {
 
@@ -61,7 +58,7 @@ using sweep::override_path;
 namespace ec = sph::exit_code;
 
 struct Options {
-  std::string config = std::string(SPH_SOURCE_DIR) + "/configs/scour_sweep.toml";
+  std::string config = sph::apps::resource_path("configs/scour_sweep.toml");
   std::string output = "out/scour_sweep";
   std::vector<std::string> sets;
   int jobs = 0, threads = 0;  ///< 0: chosen from the core count
@@ -138,7 +135,7 @@ Plan make_plan(const Options& opt) {
   plan.sweep = sph::load_sweep_config(opt.config);
   if (opt.ensemble > 0) plan.sweep.ensemble = opt.ensemble;
   const std::string scene = plan.sweep.scene.empty()
-                                ? std::string(SPH_SOURCE_DIR) + "/configs/bridge_scour.toml"
+                                ? sph::apps::resource_path("configs/bridge_scour.toml")
                                 : plan.sweep.scene;
   plan.scene = fs::absolute(scene).lexically_normal().string();
   std::vector<std::string> sets = plan.sweep.sets;

@@ -45,9 +45,8 @@ target_compile_options(sph PRIVATE -Wall -Wextra $<$<CXX_COMPILER_ID:GNU>:-Wno-r
 # from sqrt and with no floating-point traps, GCC can if-convert and vectorise them; neither flag
 # changes a computed value (docs/performance.md).
 target_compile_options(sph PUBLIC -fno-math-errno -fno-trapping-math)
-if(SPH_NATIVE)
-  target_compile_options(sph PUBLIC -march=native)
-endif()
+# -march=native (SPH_NATIVE) is a directory option of the top-level CMakeLists.txt, not part of
+# this target's interface: the exported sph::sph carries no machine-specific flag.
 set_target_properties(sph PROPERTIES EXPORT_NAME sph POSITION_INDEPENDENT_CODE ON)
 
 # Installed CMake package: find_package(libsph) then target_link_libraries(x sph::sph).

@@ -1,6 +1,19 @@
 include(Catch)
-add_library(sph_catch_main OBJECT catch_main.cpp)
-target_link_libraries(sph_catch_main PUBLIC Catch2::Catch2)
+# Catch2 v2 or v3 (the top-level CMakeLists.txt finds either). The tests are written against v2's
+# single header; with v3 a shim of that header (catch2_v3/catch2/catch.hpp) maps v2's names and
+# v3's own main() is linked.
+if(Catch2_VERSION VERSION_GREATER_EQUAL 3)
+  set(SPH_CATCH_MAIN "")
+  set(SPH_CATCH_LIBS Catch2::Catch2WithMain)
+  set(SPH_CATCH_SHIM ${CMAKE_CURRENT_SOURCE_DIR}/catch2_v3)
+else()
+  add_library(sph_catch_main OBJECT catch_main.cpp)
+  target_link_libraries(sph_catch_main PUBLIC Catch2::Catch2)
+  set(SPH_CATCH_MAIN $<TARGET_OBJECTS:sph_catch_main>)
+  set(SPH_CATCH_LIBS Catch2::Catch2)
+  set(SPH_CATCH_SHIM "")
+endif()
+message(STATUS "libsph tests: Catch2 ${Catch2_VERSION}")
 
 # Unit tests: fast, one concept each. Validation tests: physics against analytic/experimental data.
 file(GLOB SPH_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
@@ -15,15 +28,18 @@ foreach(kind unit validation)
   else()
     set(srcs ${SPH_VALIDATION_TESTS})
   endif()
-  add_executable(${kind}_tests ${srcs} $<TARGET_OBJECTS:sph_catch_main>)
-  target_link_libraries(${kind}_tests PRIVATE sph::sph Catch2::Catch2 fmt::fmt hdf5::hdf5)
+  add_executable(${kind}_tests ${srcs} ${SPH_CATCH_MAIN})
+  if(SPH_CATCH_SHIM)
+    target_include_directories(${kind}_tests BEFORE PRIVATE ${SPH_CATCH_SHIM})
+  endif()
+  target_link_libraries(${kind}_tests PRIVATE sph::sph ${SPH_CATCH_LIBS} fmt::fmt hdf5::hdf5)
   if(TARGET sph_apps)
     target_link_libraries(${kind}_tests PRIVATE sph_apps)
   endif()
   target_compile_definitions(${kind}_tests PRIVATE
     SPH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-    SPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-    SPH_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+    SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SPH_BIN_DIR="${PROJECT_BINARY_DIR}/bin")
   # ctest runs two tests at once on two cores: one OpenMP thread each (the thread-independence
   # test sets its own counts): two 2-thread tests on two cores stall every OpenMP barrier.
   catch_discover_tests(${kind}_tests TEST_PREFIX "${kind}: "

@@ -12,12 +12,9 @@
 #include <sph/scene/run.hpp>
 
 #include "common/json.hpp"
+#include "common/resources.hpp"
 #include "common/table.hpp"
 #include "subprocess.hpp"
-
-#ifndef SPH_SOURCE_DIR
-#define SPH_SOURCE_DIR "."
-#endif
 
 namespace sweep {
 
@@ -209,7 +206,7 @@ int merge(const MergeInput& in) {
   }
   write_ensemble(in, states, times, f);
   const std::vector<std::string> plot = {
-      "/usr/bin/python3", std::string(SPH_SOURCE_DIR) + "/scripts/plot_sweep.py", f.out.string()};
+      "/usr/bin/python3", sph::apps::resource_path("scripts/plot_sweep.py"), f.out.string()};
   if (sweep::run_quietly(plot) != 0)
     fmt::print(stderr, "scour_sweep: warning: plotting failed ({} {} {}); sweep.csv is written\n",
                plot[0], plot[1], plot[2]);

@@ -10,12 +10,9 @@
 #include <sph/scene/run.hpp>
 #include <sph/scene/simulation.hpp>
 
+#include "../common/resources.hpp"
 #include "../common/table.hpp"
 #include "validate_case.hpp"
-
-#ifndef SPH_SOURCE_DIR
-#define SPH_SOURCE_DIR "."
-#endif
 
 namespace validate {
 
@@ -25,7 +22,7 @@ std::string shortest(double v) { return fmt::format("{}", v); }
 
 std::string scene_path(const Options& opt, const std::string& name) {
   if (!opt.scene.empty()) return opt.scene;
-  return std::string(SPH_SOURCE_DIR) + "/configs/" + name + ".toml";
+  return sph::apps::resource_path("configs/" + name + ".toml");
 }
 
 sph::SceneConfig load_case_scene(const std::string& path, const Options& opt,
@@ -113,7 +110,7 @@ sph::io::JsonObject summary_head(const std::string& name, const Options& opt) {
 
 bool plot(const std::string& name, const Options& opt) {
   const std::string python = "/usr/bin/python3";
-  const std::string script = std::string(SPH_SOURCE_DIR) + "/scripts/plot_validation.py";
+  const std::string script = sph::apps::resource_path("scripts/plot_validation.py");
   auto warn = [&](const std::string& why) {
     fmt::print(stderr, "validate: warning: no plots: {} (the data are written)\n", why);
     return false;

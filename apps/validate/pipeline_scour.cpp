@@ -10,10 +10,7 @@
 #include <sph/scene/lattice.hpp>
 
 #include "bridge/diagnostics.hpp"
-
-#ifndef SPH_SOURCE_DIR
-#define SPH_SOURCE_DIR "."
-#endif
+#include "common/resources.hpp"
 
 namespace validate {
 
@@ -189,7 +186,7 @@ void run(const Options& opt, const std::vector<Scene>& runs) {
   const Scene& s = runs.at(0);
   const auto& cfg = s.cfg;
   const PipeSpec spec = pipe_spec(cfg);
-  const MaoData mao = read_mao_data(std::string(SPH_SOURCE_DIR) + "/../shared/reference");
+  const MaoData mao = read_mao_data(sph::apps::resource_path("../shared/reference"));
   if (mao.t.empty())
     fmt::print(stderr, "validate: warning: Mao's data {}: no comparison\n", mao.source);
   const PipeRun r = run_pipe(s, opt, spec);

@@ -65,7 +65,7 @@ TEST_CASE("sweep file: defaults, integers, relative and absolute scene paths", "
 }
 
 TEST_CASE("sweep file: bad input names the file, line, key and allowed range", "[sweep]") {
-  using Catch::Matchers::Contains;
+  using Catch::Contains;
   CHECK_THAT(error_of(kAxes + "opening_height = [0.5]\n"),
              Contains("dir/sweep.toml:3: key 'opening_height': unknown key (did you mean "
                       "'opening_heights'?)"));
