@@ -19,6 +19,8 @@ add_library(sph SHARED
   src/io/hdf5_snapshot.cpp
   src/io/xdmf.cpp
   src/io/text_output.cpp
+  src/io/provenance.cpp
+  src/io/console_log.cpp
 )
 add_library(sph::sph ALIAS sph)
 target_include_directories(sph PUBLIC
@@ -48,6 +50,32 @@ target_compile_options(sph PUBLIC -fno-math-errno -fno-trapping-math)
 if(SPH_NATIVE)
   target_compile_options(sph PUBLIC -march=native)
 endif()
+# The build as run.json records it (sph/io/provenance.hpp): compiler, build type, the flags the
+# library is compiled with (the cache's and the target's own options; generator expressions
+# dropped) and SPH_NATIVE. Rewritten at configure time when it changes.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" SPH_BUILD_TYPE_UPPER)
+get_target_property(SPH_TARGET_OPTIONS sph COMPILE_OPTIONS)
+string(GENEX_STRIP "${SPH_TARGET_OPTIONS}" SPH_TARGET_OPTIONS)
+if(SPH_NATIVE)
+  set(SPH_NATIVE_BOOL true)
+  list(APPEND SPH_TARGET_OPTIONS -march=native)
+else()
+  set(SPH_NATIVE_BOOL false)
+endif()
+list(REMOVE_DUPLICATES SPH_TARGET_OPTIONS)
+list(JOIN SPH_TARGET_OPTIONS " " SPH_TARGET_OPTIONS)
+set(SPH_BUILD_FLAGS
+  "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${SPH_BUILD_TYPE_UPPER}} ${SPH_TARGET_OPTIONS}")
+string(REGEX REPLACE " +" " " SPH_BUILD_FLAGS "${SPH_BUILD_FLAGS}")
+string(STRIP "${SPH_BUILD_FLAGS}" SPH_BUILD_FLAGS)
+string(REPLACE "\\" "\\\\" SPH_BUILD_FLAGS "${SPH_BUILD_FLAGS}")
+string(REPLACE "\"" "\\\"" SPH_BUILD_FLAGS "${SPH_BUILD_FLAGS}")
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/sph_build_info.h CONTENT
+"#define SPH_BUILD_COMPILER \"${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}\"
+#define SPH_BUILD_TYPE \"${CMAKE_BUILD_TYPE}\"
+#define SPH_BUILD_FLAGS \"${SPH_BUILD_FLAGS}\"
+#define SPH_BUILD_NATIVE ${SPH_NATIVE_BOOL}
+" @ONLY)
 set_target_properties(sph PROPERTIES EXPORT_NAME sph POSITION_INDEPENDENT_CODE ON)
 
 # Installed CMake package: find_package(libsph) then target_link_libraries(x sph::sph).

@@ -7,6 +7,7 @@
 #include <sph/diag/conservation.hpp>
 #include <sph/diag/front.hpp>
 #include <sph/io/hdf5_snapshot.hpp>
+#include <sph/io/provenance.hpp>
 #include <sph/io/xdmf.hpp>
 #include <sph/scene/run_folder.hpp>
 
@@ -27,6 +28,7 @@ RunFolder::RunFolder(const SceneConfig& cfg, const std::string& dir,
   run_.set("program", "libsph").set("version", io::version()).set("git_hash", io::git_hash());
   run_.set("scene", cfg.source).set("command_line", command_line);
   run_.set("threads", omp_get_max_threads()).set("particles", static_cast<long>(particles));
+  io::set_provenance(run_);  // host, start time, CPU, compiler, build flags
   run_.set("completed", false);
   if (resume) run_.set("resumed", true);
   run_.set_raw("config", cfg.resolved_json.empty() ? "{}" : cfg.resolved_json);
