@@ -1,15 +1,13 @@
 // bridge_scour: scour under a submerged bridge deck after a dam break (the seed paper's
 // sections 4-5), one case with every diagnostic the paper reports and more.
-//   bridge_scour [--config FILE] [--output DIR] [--set key=value ...] [--threads N]
+//   bridge_scour [--config FILE] [--output DIR] [--set key=value ...] [--dx DX] [--threads N]
 //                [--end-time T] [--sample-interval S] [--overwrite] [--resume] [--max-steps N]
 //                [--record-section X] [-q]
-// Writes into DIR: the run folder (snapshots, XDMF, timeseries.csv, run.json), scour_history.csv,
-// profiles.csv, bed_shear.csv, deck_field_tT.csv, summary.json, PNG plots
-// (scripts/plot_bridge.py) and, with --record-section X, section.csv. docs/bridge.md describes
-// every output.
-// Exit codes: 0 success, 1 usage error, 2 scene-file error, 3 output-folder error, 4 run failure,
-// 5 stopped early with a checkpoint (SIGINT/SIGTERM, --max-steps; continue with --resume),
-// 6 numerical failure ([checks]; failed_state.h5 written).
+// Writes into DIR: the run folder (snapshots, XDMF, timeseries.csv, run.json, run.log: the
+// console), scour_history.csv, profiles.csv, bed_shear.csv, deck_field_tT.csv, summary.json, PNG
+// plots (scripts/plot_bridge.py) and, with --record-section X, section.csv. docs/bridge.md
+// describes every output.
+// Exit codes: sph::exit_code, 0 ... 6, listed by --help (4 also: mass not exact, a particle lost).
 #include <fmt/core.h>
 #include <omp.h>
 
@@ -60,8 +58,8 @@ struct Options {
   std::string output = "out/bridge_scour";
   std::vector<std::string> sets;
   int threads = 0;
-  double end_time = -1;
-  double sample = 0.05;  ///< [s] between diagnostic samples
+  double end_time = -1, dx = -1;  ///< [s], [m]; < 0: the scene's
+  double sample = 0.05;           ///< [s] between diagnostic samples
   bool overwrite = false, quiet = false;
   bool resume = false;  ///< continue the run in `output` from its newest valid checkpoint
   long max_steps = -1;  ///< stop with a checkpoint once this many steps are taken (-1: no limit)
@@ -526,12 +524,16 @@ int main(int argc, char** argv) {
                  "table of a near-field run (bridge.near_field, bridge.inflow)")
       ->check(CLI::Range(-1e4, 1e4));
   app.add_flag("--quiet,-q", opt.quiet, "no progress lines");
+  sph::add_dx_shorthand(app, opt.dx);
+  sph::add_version_flag(app);
+  app.footer(sph::exit_code_footer());
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return sph::parse_failure(app, e, "bridge_scour");
   }
   opt.command_line = sph::joined_command_line(argc, argv);
+  sph::add_dx_override(opt.sets, opt.dx);
   if (opt.end_time >= 0) opt.sets.push_back(fmt::format("time.end={:.17g}", opt.end_time));
   sph::SceneConfig cfg;
   sph::apps::BridgeConfig bridge;
@@ -560,6 +562,8 @@ int main(int argc, char** argv) {
     fmt::print(stderr, "bridge_scour: error: {}\n", e.what());
     return sph::exit_code::output;
   }
+  const auto log = sph::start_run_log(opt.output, opt.resume, "bridge_scour");  // until the end
+  if (!log) return sph::exit_code::output;
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
   if (opt.threads > 0) omp_set_num_threads(opt.threads);

@@ -1,9 +1,9 @@
 // convergence: a case at a ladder of particle spacings: the cost of each level, the error of the
 // case's quantity of interest, the observed order of convergence and the Grid Convergence Index
 // (docs/performance.md, "Cost and accuracy").
-//   convergence CASE --dp LIST [--output DIR] [--threads N] [--end-time T] [--set key=value ...]
-//               [--config FILE] [--front-time T] [--knobs] [--knob-dp M] [--overwrite]
-//               [--reuse] [-q]
+//   convergence CASE --dx LIST [--output DIR] [--threads N] [--end-time T] [--set key=value ...]
+//               [--config FILE] [--front-time T] [--knobs] [--knob-dx M] [--overwrite]
+//               [--reuse] [-q]            (--dp and --knob-dp: the old spellings)
 // CASE dam_break: sph_run on configs/dam_break.toml; the surge front against Martin & Moyce
 // (1952), and the front at the end time (or --front-time) for the order. CASE bridge_scour:
 // bridge_scour on configs/bridge_scour.toml; the wave front at t = 0.6 s and the maximum scour
@@ -12,7 +12,7 @@
 // Each run is a subprocess of the app next to this executable, in its own folder OUT/dp_DP/ (or
 // OUT/knob_.../ with --knobs). Writes OUT/convergence.csv, OUT/knobs.csv, OUT/summary.json and
 // OUT/cost_accuracy.png (scripts/plot_convergence.py).
-// Exit codes: 0 done, 1 usage error (a bad --dp list), 2 scene- or reference-file error (nothing
+// Exit codes: 0 done, 1 usage error (a bad --dx list), 2 scene- or reference-file error (nothing
 // written), 3 output-folder error, 4 a run failed (the others still run and are reported).
 #include <fmt/core.h>
 #include <omp.h>
@@ -41,6 +41,7 @@
 #include "common/table.hpp"
 #include "convergence/dp_list.hpp"
 #include "convergence/measure.hpp"
+#include "convergence/study.hpp"
 #include "sweep/app_helpers.hpp"
 #include "sweep/subprocess.hpp"
 
@@ -81,42 +82,9 @@ struct Options {
 /// "0.04" for 0.04: the shortest text that reads back as the value.
 std::string shortest(double v) { return fmt::format("{}", v); }
 
-/// A quantity recorded per run: its column in the CSV files and its label with unit.
-struct Column {
-  std::string name, label;
-};
-
-/// The case: which app runs it, on which scene, what it measures and against what.
-struct CaseDef {
-  std::string name, app, scene;
-  std::vector<Column> quantities;  ///< the convergence study's quantities [m]
-  std::vector<Column> errors;      ///< the error columns (the plot's y axes)
-  std::string reference_kind;      ///< "experiment" or "finest_run"
-  std::string reference;           ///< one line for the table and summary.json
-  double front_time = kNaN;        ///< when the front is compared [s]
-  double front_gap = 2;            ///< [dx] the largest gap followed along the front
-  // dam_break: the column (x0, a), gravity and the experiment.
-  double x0 = 0, a = 0, g = 0;
-  convergence::FrontReference experiment;
-  // bridge_scour: the gate [m], the tailwater depth and the reservoir head [m], the water phase.
-  double x_gate = 0, tailwater = 0, head = 0;
-  int water = 0;
-};
-
-/// One subprocess: a level of the ladder or a knob at one spacing, and what it measured.
-struct Run {
-  std::string knob = "dp", value;  ///< "dp" for the ladder; "kernel", "cfl" or "baseline"
-  double dp = 0;
-  std::vector<std::string> sets;  ///< every override of this run
-  std::string folder;             ///< under OUT
-  std::string config_json;        ///< the resolved scene, to recognise a finished run (--reuse)
-  std::string status = "not run";
-  std::string reason;
-  convergence::Cost cost;
-  std::vector<double> q, err;
-  int ladder_level = -1;  ///< a knob baseline that is a ladder level: its index
-  bool ok() const { return status == "ok"; }
-};
+using convergence::CaseDef;
+using convergence::Column;
+using convergence::Run;
 
 /// The case, its scene checked with the user's overrides. Throws sph::ConfigError.
 CaseDef make_case(const Options& opt) {
@@ -212,7 +180,7 @@ std::vector<Run> make_runs(const CaseDef& c, const Options& opt, const std::vect
       std::string what = message_of(e);
       const bool ladder = std::find(dps.begin(), dps.end(), dp) != dps.end();
       what += fmt::format(" (the run at dp = {} m of {}{})", shortest(dp),
-                          ladder ? "--dp" : "--knob-dp", extra.empty() ? "" : ", " + extra.front());
+                          ladder ? "--dx" : "--knob-dx", extra.empty() ? "" : ", " + extra.front());
       throw sph::ConfigError(e.file(), e.key(), what, e.line());
     }
   };
@@ -255,7 +223,10 @@ std::vector<Run> make_runs(const CaseDef& c, const Options& opt, const std::vect
   // One run per knob value other than the scene's, in folder knob_FOLDER_VALUE_dp_DP.
   const auto knob = [&](const char* name, const char* folder, const std::string& value,
                         std::vector<std::string> sets) {
-    Run r{.knob = name, .value = value, .dp = kdp};
+    Run r;
+    r.knob = name;
+    r.value = value;
+    r.dp = kdp;
     r.folder = fmt::format("knob_{}_{}_dp_{}", folder, value, shortest(kdp));
     add(r, std::move(sets));
   };
@@ -632,7 +603,8 @@ int main(int argc, char** argv) {
   cli.add_flag("--knobs", opt.knobs,
                "also run the kernel, CFL, [neighbors] and integrator knobs at the finest dp (or "
                "--knob-dp)");
-  cli.add_option("--knob-dp", opt.knob_dp, "spacing of the knob runs [m] (implies --knobs)")
+  cli.add_option("--knob-dx,--knob-dp", opt.knob_dp,
+                 "spacing of the knob runs [m] (implies --knobs)")
       ->check(CLI::PositiveNumber);
   cli.add_option("--bin-dir", opt.bin_dir,
                  "folder of sph_run and bridge_scour (default: this program's folder)");
@@ -645,6 +617,8 @@ int main(int argc, char** argv) {
                "keep the runs whose folder holds a completed run of the same resolved scene "
                "(implies --overwrite for the rest)");
   cli.add_flag("--quiet,-q", opt.quiet, "no progress lines");
+  sph::add_version_flag(cli);
+  cli.footer(sph::exit_code_footer({ec::done, ec::usage, ec::scene, ec::output, ec::run}));
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -658,8 +632,8 @@ int main(int argc, char** argv) {
     convergence::check_ladder(dps);
   } catch (const std::invalid_argument& e) {
     fmt::print(stderr,
-               "convergence: error: --dp: {}; give spacings in m, comma-separated, e.g. "
-               "--dp 0.04,0.02,0.01\n",
+               "convergence: error: --dx: {}; give spacings in m, comma-separated, e.g. "
+               "--dx 0.04,0.02,0.01\n",
                e.what());
     return ec::usage;
   }
@@ -676,7 +650,7 @@ int main(int argc, char** argv) {
     if (key == "discretisation.dx") {
       fmt::print(stderr,
                  "convergence: error: --set '{}': the ladder sets discretisation.dx: list the "
-                 "spacings in --dp\n",
+                 "spacings in --dx\n",
                  s);
       return ec::usage;
     }

@@ -1,8 +1,10 @@
 // scour_sweep: bridge_scour over a grid of opening heights x sediment densities (the seed
 // paper's section 5), each case a bridge_scour subprocess in its own folder.
-//   scour_sweep --config FILE --output OUT [--jobs J] [--threads-per-case T] [--set key=value ...]
+//   scour_sweep --config FILE --output OUT [--jobs J] [--threads T] [--set key=value ...] [--dx DX]
 //   scour_sweep ... --list | --case K | --merge          (distributed mode: Slurm, GNU parallel)
-// Writes OUT/case_K_hbHB_rhoRHO/ (bridge_scour's run folder, bridge_scour.log, status.json),
+// (--threads-per-case: the old spelling of --threads.) Local mode prints "k of N cases done, ETA"
+// as cases finish. Writes OUT/case_K_hbHB_rhoRHO/ (bridge_scour's run folder with its run.log,
+// bridge_scour.log, status.json),
 // OUT/sweep.csv, OUT/sweep.json, OUT/scour_vs_hb.png and OUT/scour_vs_rho.png
 // (scripts/plot_sweep.py). docs/bridge.md ("Sweeps") describes the modes and every output.
 // Exit codes: 0 every case done, 1 usage error, 2 sweep- or scene-file error (nothing written),
@@ -65,6 +67,7 @@ struct Options {
   std::string output = "out/scour_sweep";
   std::vector<std::string> sets;
   int jobs = 0, threads = 0;  ///< 0: chosen from the core count
+  double dx = -1;             ///< [m] --dx; < 0: the scene's
   int ensemble = 0;           ///< --ensemble N: overrides the sweep file's; 0: the file's
   int slurm_cpus = 0;         ///< SLURM_CPUS_PER_TASK, 0 if unset
   bool list = false, merge = false;
@@ -210,15 +213,18 @@ class Runner {
   int run(const std::vector<int>& which, int jobs) {
     std::vector<const Case*> todo;
     int not_ok = 0;
+    total_ = static_cast<int>(which.size());
     for (int i : which) {
       const Case& k = plan_.cases[static_cast<std::size_t>(i)];
       const CaseState s = case_state(folders_, k);
       if (s.status == "ok") {
         say("{} finished earlier: skipped", describe(k));
+        ++earlier_;
         continue;
       }
       todo.push_back(&k);
     }
+    run_t0_ = clock_type::now();
     jobs = std::max(1, std::min(jobs, static_cast<int>(todo.size())));
     if (!todo.empty())
       say("{} case{} to run, {} at a time with {} thread{} each", todo.size(),
@@ -234,6 +240,7 @@ class Runner {
       if (it == running_.end()) continue;
       if (!finish(it->second, e)) ++not_ok;
       running_.erase(it);
+      report_progress();
     }
     return not_ok;
   }
@@ -244,6 +251,16 @@ class Runner {
     clock_type::time_point t0;
     std::unique_ptr<CaseLock> lock;
   };
+
+  /// "k of N cases done, ETA ...": the cases still to run at the mean wall time per case of
+  /// this sweep (finished or failed; those done earlier do not count towards the rate).
+  void report_progress() {
+    ++ended_;
+    const int done = earlier_ + ended_, left = total_ - done;
+    const double el = std::chrono::duration<double>(clock_type::now() - run_t0_).count();
+    say("{} of {} cases done{}", done, total_,
+        left > 0 ? ", ETA " + sph::format_duration(el / ended_ * left) : "");
+  }
 
   template <class... A>
   void say(fmt::format_string<A...> f, A&&... a) {
@@ -358,8 +375,9 @@ class Runner {
   std::string app_;
   int threads_;
   Folders folders_;
-  clock_type::time_point t0_;
+  clock_type::time_point t0_, run_t0_;
   std::map<pid_t, Job> running_;
+  int total_ = 0, earlier_ = 0, ended_ = 0;  ///< cases of run(), done before it, ended in it
 };
 
 /// Writes OUT/sweep.csv, sweep.json and the plots and prints the table (sweep/merge.cpp).
@@ -392,7 +410,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 1000));
   cli.add_option("--jobs,-j", opt.jobs, "cases at a time (default: cores / threads per case)")
       ->check(CLI::Range(1, 1024));
-  cli.add_option("--threads-per-case", opt.threads,
+  cli.add_option("--threads,--threads-per-case", opt.threads,
                  "OpenMP threads of each case (default: 1; with --case, SLURM_CPUS_PER_TASK, "
                  "else OMP_NUM_THREADS, else all cores)")
       ->check(CLI::Range(1, 1024));
@@ -413,11 +431,15 @@ int main(int argc, char** argv) {
   cli.add_option("--bridge-scour", opt.app,
                  "the bridge_scour executable (default: the one next to scour_sweep)");
   cli.add_flag("--quiet,-q", opt.quiet, "no progress lines or table");
+  sph::add_dx_shorthand(cli, opt.dx);
+  sph::add_version_flag(cli);
+  cli.footer(sph::exit_code_footer({ec::done, ec::usage, ec::scene, ec::output, ec::run}));
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return sph::parse_failure(cli, e, "scour_sweep");
   }
+  sph::add_dx_override(opt.sets, opt.dx);
 
   Plan plan;
   try {

@@ -1,9 +1,9 @@
 // sph_run: run a scene file to its end time.
-//   sph_run SCENE.toml --output DIR [--set key=value ...] [--threads N] [--end-time T]
-//   [--overwrite] [--resume DIR] [--max-steps N] [--dry-run]
-// Exit codes (sph::exit_code): 0 done, 1 usage error, 2 scene-file error, 3 output-folder error,
-// 4 run failure, 5 stopped early with a checkpoint (SIGINT/SIGTERM, --max-steps), 6 numerical
-// failure (failed_state.h5 written).
+//   sph_run SCENE.toml | --config SCENE.toml  --output DIR [--set key=value ...] [--dx DX]
+//   [--threads N] [--end-time T] [--overwrite] [--resume DIR] [--max-steps N] [--dry-run]
+// The run folder keeps the console output in run.log. Exit codes (sph::exit_code): 0 done,
+// 1 usage error, 2 scene-file error, 3 output-folder error, 4 run failure, 5 stopped early with a
+// checkpoint (SIGINT/SIGTERM, --max-steps), 6 numerical failure (failed_state.h5 written).
 #include <fmt/core.h>
 
 #include <CLI/CLI.hpp>
@@ -86,13 +86,15 @@ void print_estimate(const sph::SceneConfig& cfg, const sph::SceneEstimate& e) {
 int main(int argc, char** argv) {
   namespace ec = sph::exit_code;
   CLI::App app{"libsph: run an SPH scene file (2D weakly-compressible SPH)"};
-  std::string scene, output, resume;
+  std::string scene, config, output, resume;
   std::vector<std::string> sets;
   int threads = 0;
-  double end_time = -1;
+  double end_time = -1, dx = -1;
   long max_steps = -1;
   bool overwrite = false, quiet = false, dry_run = false;
-  app.add_option("scene", scene, "scene file (TOML); keys in docs/config.md")->required();
+  auto* scene_opt = app.add_option("scene", scene, "scene file (TOML); keys in docs/config.md");
+  app.add_option("--config,-c", config, "scene file (instead of the positional SCENE)")
+      ->excludes(scene_opt);
   auto* out_opt = app.add_option("--output,-o", output,
                                  "run folder for snapshots, timeseries.csv and run.json");
   auto* resume_opt = app.add_option("--resume", resume,
@@ -102,6 +104,7 @@ int main(int argc, char** argv) {
   resume_opt->excludes(out_opt);
   app.add_option("--set", sets,
                  "override a scene key, e.g. --set discretisation.dx=0.01 (repeatable)");
+  sph::add_dx_shorthand(app, dx);
   app.add_option("--threads", threads, "OpenMP threads (default: all cores)")
       ->check(CLI::Range(1, 1024));
   app.add_option("--end-time", end_time, "override time.end [s]");
@@ -113,15 +116,18 @@ int main(int argc, char** argv) {
   app.add_flag("--dry-run", dry_run,
                "validate the scene, print particle count, h, c0, dt, memory and disk estimates");
   app.add_flag("--quiet,-q", quiet, "no progress lines");
-  app.set_version_flag("--version",
-                       std::string(sph::io::version()) + " (" + sph::io::git_hash() + ")");
+  sph::add_version_flag(app);
+  app.footer(sph::exit_code_footer());
   try {
     app.parse(argc, argv);
+    if (scene.empty()) scene = config;
+    if (scene.empty()) throw CLI::RequiredError("SCENE (or --config SCENE)");
     if (output.empty() && resume.empty() && !dry_run)
       throw CLI::RequiredError("--output (or --resume DIR)");
   } catch (const CLI::ParseError& e) {
     return sph::parse_failure(app, e, "sph_run");
   }
+  sph::add_dx_override(sets, dx);
   if (end_time >= 0) sets.push_back(fmt::format("time.end={:.17g}", end_time));
 
   sph::SceneConfig cfg;
@@ -161,6 +167,9 @@ int main(int argc, char** argv) {
     fmt::print(stderr, "sph_run: error: {}\n", e.what());
     return ec::output;
   }
+  const auto log = sph::start_run_log(opt.output_dir, opt.resume, "sph_run");  // until main ends
+  if (!log) return ec::output;
+  opt.overwrite = true;  // the folder was checked above; it holds run.log now
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
   try {

@@ -1,5 +1,5 @@
 add_executable(sph_bench sph_bench.cpp)
-target_link_libraries(sph_bench PRIVATE sph::sph CLI11::CLI11 fmt::fmt)
+target_link_libraries(sph_bench PRIVATE sph_apps sph::sph CLI11::CLI11 fmt::fmt)
 
 add_test(NAME "cli: sph_bench --json prints its fields, water and sediment"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_sph_bench.sh $<TARGET_FILE:sph_bench>)

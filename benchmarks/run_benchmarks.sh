@@ -23,7 +23,7 @@ for run in $runs; do
   [ "$case" = sediment ] && flag="--sediment"
   for t in 1 2; do
     f="$out/${case}_dp${dp}_t${t}.json"
-    "$build/bin/sph_bench" --dp "$dp" --threads "$t" $span --warmup 2 $flag --json > "$f"
+    "$build/bin/sph_bench" --dx "$dp" --threads "$t" $span --warmup 2 $flag --json > "$f"
     /usr/bin/python3 - "$f" "$case" <<'PY'
 import json, sys
 r = json.load(open(sys.argv[1]))

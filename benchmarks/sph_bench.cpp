@@ -5,9 +5,11 @@
 // and the Morton counting sort), sort (permuting every field), eos+walls, rheology (pore
 // pressure and apparent viscosity), stress (strain-rate operator only), continuity+momentum (one
 // fused pass), integrate. Timed over --sim-time seconds of flow (0.1 s) or exactly --steps steps.
-//   sph_bench [--dp DX] [--threads N] [--sim-time T | --steps S] [--sediment] [--h-over-dx R]
+//   sph_bench [--dx DX] [--threads N] [--sim-time T | --steps S] [--sediment] [--h-over-dx R]
 //             [--kernel NAME] [--cells-per-support K] [--sort-interval S] [--integrator NAME]
-//             [--json]
+//             [--set key=value ...] [--json] [--output FILE]
+//   sph_bench --config SCENE.toml [--dx DX] [--set key=value ...] ...   (a scene file instead)
+// --dp is the old spelling of --dx. --output FILE also writes the JSON object to FILE.
 // particle_steps_per_second counts particles x force evaluations per second: the symplectic
 // scheme evaluates the rates twice per step, the leapfrog once, and each evaluation counts
 // (docs/performance.md).
@@ -17,9 +19,13 @@
 
 #include <CLI/CLI.hpp>
 #include <chrono>
+#include <exception>
 #include <sph/io/text_output.hpp>
 #include <sph/kernels/kernels.hpp>
 #include <sph/scene/simulation.hpp>
+
+#include "common/bridge_template.hpp"
+#include "common/command_line.hpp"
 
 namespace {
 
@@ -102,7 +108,16 @@ int main(int argc, char** argv) {
   std::string integrator = "symplectic";
   std::string kernel = "wendland_c2";
   bool json = false;
-  app.add_option("--dp", dp, "particle spacing [m]")->check(CLI::Range(1e-4, 0.1));
+  std::string config, output;
+  std::vector<std::string> sets;
+  auto* dx_opt =
+      app.add_option("--dx,--dp", dp, "particle spacing [m] (default 0.01; --dp: the old name)")
+          ->check(CLI::Range(1e-4, 0.1));
+  auto* config_opt = app.add_option(
+      "--config,-c", config,
+      "time this scene file instead of the built-in dam break (--dx and --set apply to it)");
+  app.add_option("--set", sets, "override a scene key, e.g. --set numerics.cfl=0.2 (repeatable)");
+  app.add_option("--output,-o", output, "also write the JSON object to this file");
   app.add_option("--threads", threads, "OpenMP threads (default: all)")->check(CLI::Range(1, 1024));
   app.add_option("--sim-time", sim_time, "timed span of simulated time [s] (default 0.1)")
       ->check(CLI::Range(1e-6, 10.0));
@@ -131,13 +146,46 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
   app.add_flag("--json", json, "print one JSON object");
-  CLI11_PARSE(app, argc, argv);
+  // The built-in scene's knobs: a scene file sets them itself.
+  for (const char* name :
+       {"--sediment", "--cap", "--viscous-integration", "--integrator", "--h-over-dx", "--kernel",
+        "--cells-per-support", "--sort-interval", "--skin"})
+    app.get_option(name)->excludes(config_opt);
+  sph::add_version_flag(app);
+  namespace ec = sph::exit_code;
+  app.footer(sph::exit_code_footer({ec::done, ec::usage, ec::scene, ec::output}));
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return sph::parse_failure(app, e, "sph_bench");
+  }
   if (threads > 0) omp_set_num_threads(threads);
 
-  const auto cfg =
-      sph::parse_scene_config(scene_text(dp, h_over_dx, kernel, sediment, cells_per_support,
-                                         sort_interval, skin, cap, viscous, integrator),
-                              "sph_bench scene");
+  sph::SceneConfig cfg;
+  try {
+    if (config.empty()) {
+      cfg = sph::parse_scene_config(scene_text(dp, h_over_dx, kernel, sediment, cells_per_support,
+                                               sort_interval, skin, cap, viscous, integrator),
+                                    "sph_bench scene", sets);
+    } else {
+      if (dx_opt->count() > 0) sph::add_dx_override(sets, dp);
+      cfg = sph::apps::load_app_scene(config, sets);
+      dp = cfg.discretisation.dx;  // what the report names: the scene's
+      h_over_dx = cfg.discretisation.h_over_dx;
+      kernel = cfg.discretisation.kernel;
+      cells_per_support = cfg.neighbors.cells_per_support;
+      sort_interval = cfg.neighbors.sort_interval;
+      skin = cfg.neighbors.skin;
+      integrator = cfg.numerics.integrator == sph::Integrator::leapfrog ? "leapfrog" : "symplectic";
+      const auto vi = cfg.numerics.viscous_integration;
+      viscous = vi == sph::ViscousIntegration::explicit_  ? "explicit"
+                : vi == sph::ViscousIntegration::implicit ? "implicit"
+                                                          : "implicit_excess";
+    }
+  } catch (const sph::ConfigError& e) {
+    fmt::print(stderr, "sph_bench: error: {}\n", e.what());
+    return ec::scene;
+  }
   return sph::with_kernel<2>(cfg.discretisation.kernel, cfg.h(), [&](const auto& W) {
     using K = std::decay_t<decltype(W)>;
     sph::Simulation<2, K> sim(cfg, W);
@@ -147,10 +195,11 @@ int main(int argc, char** argv) {
     const long builds0 = sim.list_builds();
     const double t_sim0 = sim.time();
     const auto t0 = std::chrono::steady_clock::now();
+    // A scene file's time.end also ends the timed span.
     if (steps > 0)
-      for (int k = 0; k < steps; ++k) sim.step(cfg.time.end);
+      for (int k = 0; k < steps && sim.time() < cfg.time.end; ++k) sim.step(cfg.time.end);
     else
-      while (sim.time() - t_sim0 < sim_time) sim.step(cfg.time.end);
+      while (sim.time() - t_sim0 < sim_time && sim.time() < cfg.time.end) sim.step(cfg.time.end);
     steps = static_cast<int>(sim.steps() - warmup);
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -167,9 +216,11 @@ int main(int argc, char** argv) {
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
     const double rss = 1024.0 * static_cast<double>(usage.ru_maxrss);  // peak RSS [bytes]
-    if (json) {
-      sph::io::JsonObject o;
-      o.set("benchmark", sediment ? "dam_break_sediment_bed" : "dam_break_water")
+    sph::io::JsonObject o;
+    {
+      o.set("benchmark", !config.empty() ? "scene " + cfg.source
+                         : sediment      ? "dam_break_sediment_bed"
+                                         : "dam_break_water")
           .set("dp_m", dp)
           .set("h_over_dx", h_over_dx);
       o.set("kernel", kernel).set("threads", omp_get_max_threads());
@@ -194,13 +245,23 @@ int main(int argc, char** argv) {
       o.set("viscous_integration", viscous).set("viscosity_cap_Pa_s", cap);
       o.set("cg_iterations_per_step", cg_per_step);
       o.set("wall_time_per_simulated_second_s", wall / (sim.time() - t_sim0));
+    }
+    if (!output.empty()) {
+      try {
+        sph::io::write_text_atomic(output, o.str() + "\n");
+      } catch (const std::exception& e) {
+        fmt::print(stderr, "sph_bench: error: {}\n", e.what());
+        return ec::output;
+      }
+    }
+    if (json) {
       fmt::print("{}\n", o.str());
     } else {
       fmt::print(
-          "dam break benchmark{}: dp = {} m, h = {} dp, kernel {}, {} threads, cells of 1/{} "
+          "{} benchmark{}: dp = {} m, h = {} dp, kernel {}, {} threads, cells of 1/{} "
           "support, re-sort every {} steps\n",
-          sediment ? " over a sand bed" : "", dp, h_over_dx, kernel, omp_get_max_threads(),
-          cells_per_support, sort_interval);
+          config.empty() ? "dam break" : cfg.source, sediment ? " over a sand bed" : "", dp,
+          h_over_dx, kernel, omp_get_max_threads(), cells_per_support, sort_interval);
       fmt::print("  particles               {}\n", n);
       if (skin > 0)
         fmt::print("  Verlet list             skin {} support, {} builds ({:.1f} steps each)\n",

@@ -1,7 +1,8 @@
 #pragma once
-/// A ladder of particle spacings from the command line (`--dp 0.04,0.02,0.01`), shared by
-/// `convergence` and `validate flume_case2 --convergence`. CLI11 splits the list at the commas and
-/// checks each spacing (spacing()); check_ladder() checks the list as a whole.
+/// A ladder of particle spacings from the command line (`--dx 0.04,0.02,0.01`; `--dp`, the old
+/// spelling, is an alias), shared by `convergence` and `validate flume_case2 --convergence`. CLI11
+/// splits the list at the commas and checks each spacing (spacing()); check_ladder() checks the
+/// list as a whole.
 #include <fmt/core.h>
 
 #include <CLI/CLI.hpp>
@@ -15,7 +16,7 @@
 
 namespace convergence {
 
-/// One spacing of `--dp`: a finite positive number [m] (blanks around it are dropped).
+/// One spacing of `--dx`: a finite positive number [m] (blanks around it are dropped).
 inline CLI::Validator spacing() {
   return CLI::Validator(
       [](std::string& item) -> std::string {
@@ -31,9 +32,11 @@ inline CLI::Validator spacing() {
       "SPACING,...", "spacing");
 }
 
-/// `--dp` on `cli`: the spacings [m], comma-separated, into `dp`.
-inline CLI::Option* add_dp_option(CLI::App& cli, std::vector<double>& dp, const std::string& help) {
-  return cli.add_option("--dp", dp, help)->delimiter(',')->check(spacing());
+/// A list of spacings on `cli` under `names` (CLI11's "--dx,--dp"): [m], comma-separated, into
+/// `dp`.
+inline CLI::Option* add_dp_option(CLI::App& cli, std::vector<double>& dp, const std::string& help,
+                                  const std::string& names = "--dx,--dp") {
+  return cli.add_option(names, dp, help)->delimiter(',')->check(spacing());
 }
 
 /// Orders the spacings coarse to fine and checks that they make a ladder: distinct, at least 3.

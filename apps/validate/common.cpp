@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <sph/diag/conservation.hpp>
+#include <sph/io/console_log.hpp>
 #include <sph/kernels/kernels.hpp>
 #include <sph/scene/driver.hpp>
 #include <sph/scene/run.hpp>
@@ -74,6 +75,7 @@ RunResult run_sampled(const Scene& scene, const Options& opt, const std::string&
                       const Sampler& sample, const std::function<bool()>& done) {
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
   sph::prepare_output_dir(dir, true);  // a sub-folder of DIR, which was checked already
+  const sph::io::ConsoleLog log(dir + "/run.log", false);  // within DIR/run.log
   return sph::with_kernel<2>(scene.cfg.discretisation.kernel, scene.cfg.h(), [&](const auto& W) {
     return run_with(scene, opt, dir, interval, sample, done, W);
   });

@@ -191,7 +191,8 @@ void run(const Options& opt, const std::vector<Scene>& runs) {
 Case flume_case2_case() {
   return {"flume_case2",
           "seed paper case 2: dam break over a 60 mm sand bed with a sediment trap: front "
-          "arrival, eroded mass at 7.2 s (--convergence: dp = 3, 2, 1.5 mm or --dp, order and GCI)",
+          "arrival, eroded mass at 7.2 s (--convergence: dp = 3, 2, 1.5 mm or a --dx ladder, order "
+          "and GCI)",
           scenes, run};
 }
 
