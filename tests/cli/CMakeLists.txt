@@ -59,3 +59,11 @@ add_test(NAME "cli: scour_ladder.py: order and Richardson value of a known ladde
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_scour_ladder.sh ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scour_ladder)
 set_tests_properties("cli: scour_ladder.py: order and Richardson value of a known ladder, oscillation banded, a running level counted"
   PROPERTIES LABELS cli TIMEOUT 60)
+
+# The one command-line dialect on every app (issue 17, item 4): --version, --help with the common
+# flags and the exit codes, a bad flag; run.log and run.json's provenance (a few seconds).
+add_test(NAME "cli: every app: --version, --help (common flags, exit codes), bad flag; run.log, run.json provenance"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_common_flags.sh $<TARGET_FILE_DIR:sph_run>
+    ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/common_flags ${PROJECT_VERSION})
+set_tests_properties("cli: every app: --version, --help (common flags, exit codes), bad flag; run.log, run.json provenance"
+  PROPERTIES LABELS cli ENVIRONMENT OMP_NUM_THREADS=1 TIMEOUT 120)

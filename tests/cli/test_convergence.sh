@@ -4,7 +4,7 @@
 # with the particle count growing as dp shrinks and finite errors, the observed order is a number
 # or an explicit flag in summary.json and on the terminal, knobs.csv and the PNG exist; --reuse
 # measures the finished runs again without running them; bad
-# input (a bad --dp list, a bad --set, a non-empty folder) gives one line and the documented
+# input (a bad --dx list, a bad --set, a non-empty folder) gives one line and the documented
 # exit code, and writes nothing.
 #   test_convergence.sh CONVERGENCE WORK_DIR
 set -u
@@ -110,24 +110,25 @@ expect 3 "$app" dam_break --dp 0.04,0.03,0.02 --end-time 0.1 --output "$out" "${
   one_line "not empty"
 [ -s "$out/convergence.csv" ] || { echo "FAIL: a refused run touched $out"; fail=1; }
 
-# Bad --dp lists: usage errors (1), one line naming the problem, nothing written.
+# Bad --dx lists (given with the old spelling --dp, an alias): usage errors (1), one line naming
+# the problem as --dx, nothing written.
 for bad in "0.04,abc,0.02" "0.04,0.02" "0.04,-0.02,0.01" "0.04,0.02,0.02" ""; do
   if expect 1 "$app" dam_break --dp "$bad" --output "$work/bad_dp"; then
-    one_line "--dp"
+    one_line "--dx"
   fi
   [ -e "$work/bad_dp" ] && { echo "FAIL: --dp '$bad' wrote $work/bad_dp"; fail=1; rm -rf "$work/bad_dp"; }
 done
-expect 1 "$app" dam_break --dp 0.04,abc,0.02 --output "$work/bad_dp" && one_line "'abc' is not a number"
-expect 1 "$app" dam_break --dp 0.04,0.02 --output "$work/bad_dp" && one_line "at least 3"
+expect 1 "$app" dam_break --dx 0.04,abc,0.02 --output "$work/bad_dp" && one_line "'abc' is not a number"
+expect 1 "$app" dam_break --dx 0.04,0.02 --output "$work/bad_dp" && one_line "at least 3"
 # An unknown case is a usage error; a spacing the scene refuses, or a bad key, a scene error (2).
 expect 1 "$app" no_case --dp 0.04,0.02,0.01 --output "$work/bad_case" || true
-expect 2 "$app" dam_break --dp 0.04,0.02,0.01 --output "$work/bad_dx" &&
-  one_line "the run at dp = 0.04 m of --dp"
+expect 2 "$app" dam_break --dx 0.04,0.02,0.01 --output "$work/bad_dx" &&
+  one_line "the run at dp = 0.04 m of --dx"
 expect 2 "$app" dam_break --dp 3,2,1 --output "$work/bad_dx" "${dom[@]}" && one_line "discretisation.dx"
 expect 2 "$app" dam_break --dp 0.04,0.03,0.02 --output "$work/bad_key" --set numerics.cfll=0.1 &&
   one_line "numerics.cfll"
 expect 1 "$app" dam_break --dp 0.04,0.03,0.02 --output "$work/bad_key" --set discretisation.dx=0.1 &&
-  one_line "list the spacings in --dp"
+  one_line "list the spacings in --dx"
 for d in bad_case bad_dx bad_key bad_t; do
   [ -e "$work/$d" ] && { echo "FAIL: an error wrote $work/$d"; fail=1; }
 done

@@ -78,11 +78,14 @@ cat "$work/run1.log"
 [ "$(grep -c "started" "$work/run1.log")" -eq 4 ] || fail "not 4 starts"
 [ "$(grep -c "finished in" "$work/run1.log")" -eq 4 ] || fail "not 4 finishes"
 grep -q "2 at a time with 1 thread each" "$work/run1.log" || fail "not 2 x 1"
+# The progress line as cases finish: "k of N cases done, ETA ..." with a unit, the last without.
+grep -qE "\] 1 of 4 cases done, ETA [0-9.]+ (s|min|h)$" "$work/run1.log" || fail "no progress line"
+grep -qE "\] 4 of 4 cases done$" "$work/run1.log" || fail "no final progress line"
 check_csv "$out" 4
 test -s "$out/scour_vs_hb.png" && test -s "$out/scour_vs_rho.png" || fail "no plots"
 for k in 0 1 2 3; do
   d=$(ls -d "$out"/case_${k}_*)
-  for f in bridge_scour.log status.json summary.json run.json scour_history.csv; do
+  for f in bridge_scour.log run.log status.json summary.json run.json scour_history.csv; do
     test -s "$d/$f" || fail "missing $d/$f"
   done
 done
