@@ -25,9 +25,9 @@ case $runpath in *"$(cd "$build" && pwd)"*) fail "bridge_scour's run path points
 mv "$work/prefix" "$work/moved"
 prefix=$work/moved
 cd "$work/elsewhere"
-# --set discretisation.dx: the spacing's override that every app takes (--dx may be an alias).
+# --dx: the spacing (a shorthand for --set discretisation.dx), as the issue gives the command.
 rc=0
-OMP_NUM_THREADS=1 "$prefix/bin/bridge_scour" --set discretisation.dx=0.16 --end-time 0.2 \
+OMP_NUM_THREADS=1 "$prefix/bin/bridge_scour" --dx 0.16 --end-time 0.2 \
   --output out --quiet > "$work/bridge_scour.log" 2>&1 || rc=$?
 [ "$rc" = 0 ] || { cat "$work/bridge_scour.log"; fail "installed bridge_scour exited with $rc"; }
 [ -s out/summary.json ] || fail "no out/summary.json"
