@@ -5,7 +5,8 @@
 
 RUN_FOLDER is any run folder with snapshots (sph_run, bridge_scour, validate's runs); the
 snapshot nearest T (default: the last) is drawn as Point Gaussian splats of one particle
-spacing, coloured by speed [m/s], walls in grey, with a colour bar and the time in the title.
+spacing, coloured by speed [m/s] (scale 0 to the 99.5th percentile unless --vmax), walls in
+grey, with a colour bar and the time in the title.
 Needs ParaView's Python (Debian: python3-paraview; run with pvpython, or python3 if the module
 is on the path).
 """
@@ -14,7 +15,9 @@ import json
 import os
 import sys
 
-from paraview import simple
+import numpy as np
+from paraview import servermanager, simple
+from vtkmodules.util.numpy_support import vtk_to_numpy
 
 
 def main():
@@ -24,7 +27,8 @@ def main():
     ap.add_argument("--out", help="PNG to write (default RUN/velocity_tT.png)")
     for k in ("x0", "x1", "y0", "y1"):
         ap.add_argument("--" + k, type=float, help="view window [m] (default: all particles)")
-    ap.add_argument("--vmax", type=float, help="top of the colour scale [m/s] (default: the max)")
+    ap.add_argument("--vmax", type=float,
+                    help="top of the colour scale [m/s] (default: the 99.5th percentile)")
     ap.add_argument("--size", default="1600x700", help="image size in pixels, WxH")
     a = ap.parse_args()
 
@@ -66,12 +70,21 @@ def main():
     lut = simple.GetColorTransferFunction("speed")
     lut.ApplyPreset("Viridis (matplotlib)", True)
     fluid.UpdatePipeline(t)
-    lo, hi = fluid.PointData["speed"].GetRange()
-    lut.RescaleTransferFunction(0.0, a.vmax if a.vmax else max(hi, 1e-9))
+    hi = fluid.PointData["speed"].GetRange()[1]
+    # The scale's top: the 99.5th percentile, so that a few splash droplets do not wash it out.
+    grid = servermanager.Fetch(fluid)
+    if grid.IsA("vtkMultiBlockDataSet"):
+        grid = grid.GetBlock(0)
+    speeds = vtk_to_numpy(grid.GetPointData().GetArray("speed"))
+    top = a.vmax if a.vmax else max(float(np.percentile(speeds, 99.5)) if speeds.size else 0, 1e-9)
+    lut.RescaleTransferFunction(0.0, top)
     bar = simple.GetScalarBar(lut, view)
     bar.Title = "speed [m/s]"
     bar.ComponentTitle = ""
     bar.TitleColor = bar.LabelColor = [0, 0, 0]
+    bar.Orientation = "Horizontal"
+    bar.WindowLocation = "Upper Right Corner"
+    bar.RangeLabelFormat = "%-#.2g"
     shown.SetScalarBarVisibility(view, True)
 
     ws = simple.Show(walls, view)
@@ -95,7 +108,7 @@ def main():
         view.CameraParallelScale = 0.5 * max(a.y1 - a.y0, (a.x1 - a.x0) * h / w)
     out = a.out or os.path.join(run, f"velocity_t{t:g}.png")
     simple.SaveScreenshot(out, view, ImageResolution=[w, h])
-    print(f"render_velocity: {out} (t = {t:.3f} s, speed 0 ... {hi:.3g} m/s, "
+    print(f"render_velocity: {out} (t = {t:.3f} s, speed 0 ... {hi:.3g} m/s, scale to {top:.3g} m/s, "
           f"{fluid.GetDataInformation().GetNumberOfPoints()} fluid particles)")
 
 

@@ -72,3 +72,9 @@ add_test(NAME "format: every C++ file follows .clang-format"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format/check_format.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties("format: every C++ file follows .clang-format" PROPERTIES LABELS format)
 
+
+# Documentation tables render as written (every row as wide as its header).
+add_test(NAME "docs: every Markdown table in README.md and docs/ has rows as wide as its header"
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_tables.py ${CMAKE_SOURCE_DIR})
+set_tests_properties("docs: every Markdown table in README.md and docs/ has rows as wide as its header"
+  PROPERTIES LABELS docs)
