@@ -541,6 +541,7 @@ int main(int argc, char** argv) {
       throw sph::ConfigError(cfg.source, "bridge",
                              "bridge_scour needs a scene with a [bridge] table (see "
                              "configs/bridge_scour.toml)");
+    sph::apps::add_deck_probes(cfg, bridge, opt.sample);
     for (const std::string& ph : {bridge.water_phase, bridge.sediment_phase})
       if (cfg.phase_index(ph) < 0)
         throw sph::ConfigError(
@@ -588,7 +589,7 @@ int main(int argc, char** argv) {
     else
       fmt::print(
           "  plots: {}/scour_profiles.png, scour_history.png, bed_shear.png, "
-          "deck_field_t*.png, deck_force.png\n",
+          "deck_field_t*.png, deck_force.png, deck_pressure.png\n",
           opt.output);
   }
   return rc;

@@ -14,6 +14,7 @@ add_library(sph SHARED
   src/scene/lattice.cpp
   src/scene/run.cpp
   src/scene/run_folder.cpp
+  src/scene/probe_output.cpp
   src/scene/step_checks.cpp
   src/io/checkpoint.cpp
   src/io/hdf5_snapshot.cpp

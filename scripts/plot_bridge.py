@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """Plots of a bridge_scour run folder (docs/bridge.md): scour profiles at the reporting times,
 the maximum-scour history against the paper's values, the time-averaged bed shear stress, the
-deck force history, and a velocity/pressure picture near the deck for each reporting time
-(the paper's figures 13-19).
+deck force history, a velocity/pressure picture near the deck for each reporting time
+(the paper's figures 13-19) and the deck probes' pressure along the underside and front face.
 
 usage: plot_bridge.py RUN_DIR
 """
@@ -136,6 +136,47 @@ def main(run):
         fig.tight_layout()
         fig.savefig(os.path.join(run, f"deck_field_t{t}.png"), dpi=dpi)
         plt.close(fig)
+
+    plot_deck_pressure(run, cfg, dpi)
+
+
+def plot_deck_pressure(run, cfg, dpi):
+    """deck_pressure.png: the probes' pressure along the deck's underside and up its front face,
+    averaged over the 1 s before each reporting time (the paper's figures 13-17 show it)."""
+    path = os.path.join(run, "probes.csv")
+    if not os.path.exists(path):
+        return
+    with open(path) as f:
+        rows = [r for r in csv.DictReader(f) if r["probe"] in ("deck_underside", "deck_front")]
+    if not rows:
+        return
+    times = sorted({float(r["time_s"]) for r in rows})
+    report = [t for t in sorted(PAPER) if t <= times[-1] + 1e-9] or [times[-1]]
+    fig, (ax, axf) = plt.subplots(1, 2, figsize=(9, 3.2), gridspec_kw={"width_ratios": [3, 1]})
+    for k, t in enumerate(report):
+        window = [r for r in rows if t - 1 < float(r["time_s"]) <= t + 1e-9 and r["p_Pa"]]
+        for probe, axis, coord in (("deck_underside", ax, "x_m"), ("deck_front", axf, "y_m")):
+            by = {}
+            for r in window:
+                if r["probe"] == probe:
+                    by.setdefault(float(r[coord]), []).append(float(r["p_Pa"]))
+            if not by:
+                continue
+            c = sorted(by)
+            mean = [np.mean(by[v]) / 1e3 for v in c]
+            if probe == "deck_underside":
+                axis.plot(c, mean, color=f"C{k}", label=f"1 s mean to t = {t:g} s")
+            else:
+                axis.plot(mean, c, color=f"C{k}")
+    ax.set_xlabel("x along the underside [m]")
+    ax.set_ylabel("p [kPa]")
+    ax.legend(fontsize=8)
+    axf.set_xlabel("p [kPa]")
+    axf.set_ylabel("y up the front face [m]")
+    fig.suptitle("pressure on the deck (probes.csv)", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(os.path.join(run, "deck_pressure.png"), dpi=dpi)
+    plt.close(fig)
 
 
 if __name__ == "__main__":

@@ -223,6 +223,23 @@ BridgeConfig bridge_config(const SceneConfig& cfg) {
   return it == cfg.templates.end() ? BridgeConfig{} : resolve(it->second);
 }
 
+void add_deck_probes(SceneConfig& cfg, const BridgeConfig& b, Real interval) {
+  const Real L = b.deck_length, hb = b.opening_height, th = b.deck_thickness;
+  const auto add = [&](const char* name, Vec2 from, Vec2 to, Real spacing) {
+    for (const auto& pr : cfg.probes)
+      if (pr.name == name) return;  // the scene's own probe of that name
+    ProbeConfig pr;
+    pr.name = name;
+    pr.start = from;
+    pr.end = to;
+    pr.count = std::max(2, static_cast<int>(std::lround((to - from).norm() / spacing)) + 1);
+    pr.interval = interval;
+    cfg.probes.push_back(pr);
+  };
+  add("deck_underside", Vec2(0, hb), Vec2(L, hb), 0.1);  // every 10 cm along the opening's top
+  add("deck_front", Vec2(0, hb), Vec2(0, hb + th), 0.05);
+}
+
 SceneConfig load_app_scene(const std::string& path, const std::vector<std::string>& overrides) {
   return load_scene_config(path, overrides, app_templates());
 }

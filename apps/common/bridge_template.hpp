@@ -58,6 +58,11 @@ const std::vector<SceneTemplate>& app_templates();
 /// The scene's [bridge] values (enabled = false if it has no [bridge] table).
 BridgeConfig bridge_config(const SceneConfig& cfg);
 
+/// The deck's pressure probes (probes.csv, the paper's figures 13-17): `deck_underside`, every
+/// 10 cm along y = hb from x = 0 to L, and `deck_front`, every 5 cm up the upstream face, sampled
+/// every `interval` [s]; a probe of the scene with either name is kept instead.
+void add_deck_probes(SceneConfig& cfg, const BridgeConfig& b, Real interval);
+
 /// load_scene_config with the apps' templates.
 SceneConfig load_app_scene(const std::string& path, const std::vector<std::string>& overrides = {});
 

@@ -10,7 +10,7 @@ rm -rf "$work"
 "$app" --output "$work/run" --end-time 0.6 --set discretisation.dx=0.08 \
   --set bridge.gate_to_deck=1.0 --record-section -2 -q > "$work.log"
 cat "$work.log"
-for f in run.json timeseries.csv snapshots.xdmf summary.json scour_history.csv section.csv profiles.csv \
+for f in run.json timeseries.csv snapshots.xdmf summary.json scour_history.csv section.csv profiles.csv probes.csv \
          bed_shear.csv deck_field_t0.6.csv scour_profiles.png scour_history.png bed_shear.png \
          deck_force.png deck_field_t0.6.png; do
   test -s "$work/run/$f" || { echo "missing $f"; exit 1; }
@@ -46,6 +46,15 @@ prof = list(csv.DictReader(open(run + "/profiles.csv")))
 assert list(prof[0]) == ["x_m", "y_bed_t0s_m", "y_bed_t0.6s_m", "y_bed_mean_to_t0.6s_m"], list(prof[0])
 shear = list(csv.DictReader(open(run + "/bed_shear.csv")))
 assert list(shear[0]) == ["x_m", "tau_bed_mean_to_t0.6s_Pa"], list(shear[0])
+# The deck's pressure probes: 31 points along the underside (every 10 cm of L = 3 m), 7 up the
+# front face (0.3 m), every 0.05 s; the surge has loaded the front by 0.6 s.
+probes = list(csv.DictReader(open(run + "/probes.csv")))
+under = [r for r in probes if r["probe"] == "deck_underside"]
+front = [r for r in probes if r["probe"] == "deck_front"]
+assert len(under) == 13 * 31 and len(front) == 13 * 7, (len(under), len(front))
+assert {float(r["y_m"]) for r in under} == {0.5} and {float(r["x_m"]) for r in front} == {0.0}
+late = [float(r["p_Pa"]) for r in front if float(r["time_s"]) > 0.3 and r["p_Pa"]]
+assert late and max(late) > 1000, late  # > 1 kPa on the face the surge hits
 PY
 # The near field from x = -2 m (1 m into the reservoir), fed by the recorded section.
 "$app" --config "$(dirname "$0")/../../configs/bridge_scour_nearfield.toml" --output "$work/near" \

@@ -331,6 +331,43 @@ void read_gates(const Context& ctx, toml::table& root, SceneConfig& cfg) {
   }
 }
 
+void read_probes(const Context& ctx, toml::table& root, SceneConfig& cfg) {
+  toml::array& arr = table_array(ctx, root, "probes");
+  for (std::size_t k = 0; k < arr.size(); ++k) {
+    const std::string path = fmt::format("probes[{}]", k);
+    Table t(ctx, *arr.get(k)->as_table(), path, "[[probes]] entry " + path, "probes");
+    ProbeConfig pr;
+    read_keys(t, "probes", &pr, cfg);
+    if (pr.name.empty()) pr.name = fmt::format("probe_{}", k);
+    const bool word = std::all_of(pr.name.begin(), pr.name.end(), [](char c) {
+      return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+    });
+    if (!word)
+      t.fail("name", fmt::format("{} = \"{}\" may hold only letters, digits, '_' and '-' (it "
+                                 "names the probe in probes.csv)",
+                                 t.key_path("name"), pr.name));
+    for (const auto& other : cfg.probes)
+      if (other.name == pr.name)
+        t.fail("name", fmt::format("{} = \"{}\" is the name of an earlier probe: names must be "
+                                   "unique",
+                                   t.key_path("name"), pr.name));
+    if (!pr.end.allFinite()) {
+      if (pr.count > 1)
+        t.fail("end", fmt::format("{} = {} points need a line: give {} (the last point)",
+                                  t.key_path("count"), pr.count, t.key_path("end")));
+      pr.end = pr.start;
+    }
+    for (const char* key : {"start", "end"}) {
+      const Vec2& x = std::string_view(key) == "start" ? pr.start : pr.end;
+      if (!(x.array() >= cfg.domain.min.array() - kTol).all() ||
+          !(x.array() <= cfg.domain.max.array() + kTol).all())
+        t.fail(key, fmt::format("{} = {} m is outside the domain {} m", t.key_path(key), vec(x),
+                                box({cfg.domain.min, cfg.domain.max})));
+    }
+    cfg.probes.push_back(pr);
+  }
+}
+
 /// A scene template's table (SceneTemplate): its keys validated into cfg.templates, then the
 /// tables its expansion generates parsed into the root, in place of the file's own (refused).
 void expand_template(const Context& ctx, toml::table& root, SceneConfig& cfg,
@@ -457,6 +494,7 @@ SceneConfig build(toml::table& root, const std::string& source,
   read_open_boundaries(ctx, root, cfg);
   read_walls(ctx, root, cfg);
   read_gates(ctx, root, cfg);
+  read_probes(ctx, root, cfg);
   read_table(ctx, root, cfg, "output", &cfg.output);
   read_table(ctx, root, cfg, "checkpoint", &cfg.checkpoint);
   read_table(ctx, root, cfg, "checks", &cfg.checks);

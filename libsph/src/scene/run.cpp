@@ -50,6 +50,8 @@ void save_run_folder(io::CheckpointData& d, const RunFolderState& s) {
   d.put_vector("folder.snapshot_sizes", s.snapshot_sizes);
   d.put("removals.by_side", s.removals.by_side);
   d.put_vector("removals.mass", s.removals.mass);
+  d.put("folder.probes_bytes", s.probes_bytes);
+  d.put_vector("folder.probe_next", s.probe_next);
 }
 
 RunFolderState load_run_folder(const io::CheckpointData& d) {
@@ -64,6 +66,10 @@ RunFolderState load_run_folder(const io::CheckpointData& d) {
   s.snapshot_sizes = d.get_vector<Index>("folder.snapshot_sizes");
   s.removals.by_side = d.get<std::array<long, 4>>("removals.by_side");
   s.removals.mass = d.get_vector<Real>("removals.mass");
+  if (d.has("folder.probes_bytes")) {  // checkpoints before probes have none
+    s.probes_bytes = d.get<long>("folder.probes_bytes");
+    s.probe_next = d.get_vector<Real>("folder.probe_next");
+  }
   return s;
 }
 

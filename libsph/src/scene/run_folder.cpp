@@ -9,6 +9,7 @@
 #include <sph/io/hdf5_snapshot.hpp>
 #include <sph/io/provenance.hpp>
 #include <sph/io/xdmf.hpp>
+#include <sph/scene/probe_output.hpp>
 #include <sph/scene/run_folder.hpp>
 
 namespace sph {
@@ -61,10 +62,14 @@ RunFolder::RunFolder(const SceneConfig& cfg, const std::string& dir,
   removals_.mass.assign(cfg.phases.size(), 0);
   const std::string ts = (fs::path(dir_) / "timeseries.csv").string();
   xdmf_ = std::make_unique<io::XdmfSeries>((fs::path(dir_) / "snapshots.xdmf").string());
+  const std::string probes = (fs::path(dir_) / "probes.csv").string();
   if (!resume) {
     ts_ = std::make_unique<io::CsvWriter>(ts, cols);
+    if (!cfg.probes.empty()) probes_ = std::make_unique<ProbeOutput>(cfg, probes);
     return;
   }
+  if (!cfg.probes.empty())
+    probes_ = std::make_unique<ProbeOutput>(cfg, probes, resume->probes_bytes, resume->probe_next);
   ts_ = std::make_unique<io::CsvWriter>(ts, cols, resume->timeseries_bytes);
   snap_ = resume->snapshots;
   started_ = resume->started;
@@ -87,6 +92,10 @@ RunFolderState RunFolder::state() const {
   s.snapshot_times = snapshot_times_;
   s.snapshot_sizes = snapshot_sizes_;
   s.removals = removals_;
+  if (probes_) {
+    s.probes_bytes = probes_->bytes();
+    s.probe_next = probes_->next();
+  }
   return s;
 }
 
@@ -155,6 +164,7 @@ void RunFolder::snapshot(const StepState& s, const Particles<2>& p) {
 }
 
 bool RunFolder::record(const StepState& s, const Particles<2>& p) {
+  if (probes_) probes_->record(s.time, p);
   if (!started_) {  // the initial state: a snapshot and a row, then the cadences start
     started_ = true;
     snapshot(s, p);

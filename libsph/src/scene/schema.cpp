@@ -13,14 +13,14 @@ using K = KeyType;
 std::string_view label_of(std::string_view id) {
   if (id.empty()) return "the top level";
   static const std::vector<std::pair<std::string_view, std::string_view>> labels = {
-      {"domain", "[domain]"},      {"time", "[time]"},
-      {"gravity", "[gravity]"},    {"discretisation", "[discretisation]"},
-      {"numerics", "[numerics]"},  {"phases", "[phases.NAME]"},
-      {"blocks", "[[blocks]]"},    {"walls", "[[walls]]"},
-      {"gates", "[[gates]]"},      {"open_boundaries", "[[open_boundaries]]"},
-      {"output", "[output]"},      {"checkpoint", "[checkpoint]"},
-      {"checks", "[checks]"},      {"diagnostics", "[diagnostics]"},
-      {"neighbors", "[neighbors]"}};
+      {"domain", "[domain]"},           {"time", "[time]"},
+      {"gravity", "[gravity]"},         {"discretisation", "[discretisation]"},
+      {"numerics", "[numerics]"},       {"phases", "[phases.NAME]"},
+      {"blocks", "[[blocks]]"},         {"walls", "[[walls]]"},
+      {"gates", "[[gates]]"},           {"open_boundaries", "[[open_boundaries]]"},
+      {"probes", "[[probes]]"},         {"output", "[output]"},
+      {"checkpoint", "[checkpoint]"},   {"checks", "[checks]"},
+      {"diagnostics", "[diagnostics]"}, {"neighbors", "[neighbors]"}};
   for (const auto& [k, v] : labels)
     if (k == id) return v;
   throw std::logic_error("libsph: no label for schema table '" + std::string(id) + "'");

@@ -1,4 +1,5 @@
-// The scene schema's keys of the shapes: [[blocks]], [[walls]] and [[gates]] (schema.hpp).
+// The scene schema's keys of the shapes: [[blocks]], [[walls]] and [[gates]], and of [[probes]]
+// (schema.hpp).
 #include "schema.hpp"
 
 namespace sph::config_detail {
@@ -130,6 +131,47 @@ std::vector<KeySpec> shape_keys() {
        .meaning = "the gate is removed when t >= remove_time",
        .doc_allowed = "finite",
        .store = to(&GateConfig::remove_time)},
+      // [[probes]]
+      {.table = "probes",
+       .name = "name",
+       .type = K::string,
+       .def = std::string(),
+       .meaning = "the probe's name in probes.csv",
+       .doc_default = "`probe_K` (K: its index)",
+       .doc_allowed = "letters, digits, `_`, `-`; unique",
+       .store = to(&ProbeConfig::name)},
+      {.table = "probes",
+       .name = "start",
+       .type = K::vec2,
+       .unit = "m",
+       .meaning = "the probe point, or the first point of a line of `count` points",
+       .doc_allowed = "inside the domain",
+       .store = to(&ProbeConfig::start)},
+      {.table = "probes",
+       .name = "end",
+       .type = K::vec2,
+       .unit = "m",
+       .def = Vec2(Vec2::Constant(std::numeric_limits<Real>::quiet_NaN())),
+       .meaning = "the line's last point (with `count` > 1)",
+       .doc_default = "`start`",
+       .doc_allowed = "inside the domain",
+       .store = to(&ProbeConfig::end)},
+      {.table = "probes",
+       .name = "count",
+       .type = K::integer,
+       .def = 1,
+       .lo = 1,
+       .hi = 10000,
+       .meaning = "points evenly spaced from `start` to `end`, both included",
+       .store = to(&ProbeConfig::count)},
+      {.table = "probes",
+       .name = "interval",
+       .unit = "s",
+       .def = 0.01,
+       .range = above(0),
+       .meaning = "simulated time between samples: a row at the first step at or after each "
+                  "multiple from time.start",
+       .store = to(&ProbeConfig::interval)},
   };
 }
 

@@ -146,6 +146,22 @@ struct GateConfig {
   Real remove_time = 0.0;     ///< [s]
 };
 
+/// [[probes]]: points where the fluid's pressure and velocity are sampled (diag/probes.hpp),
+/// written to probes.csv: `count` points evenly spaced from `start` to `end` (one point at
+/// `start` when count = 1), every `interval` of simulated time.
+struct ProbeConfig {
+  std::string name;  ///< in probes.csv; default probe_K
+  Vec2 start{0, 0};  ///< [m]
+  Vec2 end = Vec2::Constant(
+      std::numeric_limits<Real>::quiet_NaN());  ///< [m] the line's other end; unset: `start`
+  int count = 1;                                ///< [-] points on the line, [1, 10000]
+  Real interval = 0.01;                         ///< [s] between samples, > 0
+  /// The k-th point of the line.
+  Vec2 point(int k) const {
+    return count == 1 ? start : Vec2(start + (end - start) * (Real(k) / Real(count - 1)));
+  }
+};
+
 /// [[open_boundaries]]: an inflow or outflow on a side of the domain (boundary/open_boundary.hpp,
 /// docs/config.md "Open boundaries"). Velocity and depth are each a constant, a column of
 /// `table` (a CSV file of time_s, depth_m, velocity_m_per_s) or taken from the fluid.
@@ -260,6 +276,7 @@ struct SceneConfig {
   std::vector<WallConfig> walls;
   std::vector<GateConfig> gates;
   std::vector<OpenBoundaryConfig> open_boundaries;
+  std::vector<ProbeConfig> probes;
   OutputConfig output;
   CheckpointConfig checkpoint;
   ChecksConfig checks;

@@ -21,6 +21,7 @@ namespace io {
 class CsvWriter;
 class XdmfSeries;
 }  // namespace io
+class ProbeOutput;  // namespace io
 
 /// Where a run is: simulated time [s], steps taken, the last step [s] and what limited it.
 /// With implicit viscosity, the last step's solve and the run's totals.
@@ -79,6 +80,8 @@ struct RunFolderState {
   std::vector<double> snapshot_times;  ///< [s] of snapshot_000000.h5, ...
   std::vector<Index> snapshot_sizes;   ///< particles in each
   Removals removals;
+  long probes_bytes = 0;         ///< probes.csv's length ([[probes]])
+  std::vector<Real> probe_next;  ///< [s] each probe's next sample time
 };
 
 /// A run folder being written. The constructor writes run.json with `completed = false` and the
@@ -126,6 +129,7 @@ class RunFolder {
   io::JsonObject run_;
   std::unique_ptr<io::CsvWriter> ts_;
   std::unique_ptr<io::XdmfSeries> xdmf_;
+  std::unique_ptr<ProbeOutput> probes_;  ///< probes.csv, with [[probes]]
   int snap_ = 0;
   bool started_ = false;
   Real next_row_ = 0, next_out_ = 0;
