@@ -13,6 +13,7 @@
 #include <exception>
 #include <limits>
 #include <sph/io/text_output.hpp>
+#include <sph/scene/builder.hpp>
 #include <sph/scene/driver.hpp>
 #include <sph/scene/run.hpp>
 #include <thread>
@@ -133,6 +134,8 @@ int main(int argc, char** argv) {
   sph::SceneConfig cfg;
   try {
     cfg = sph::apps::load_app_scene(scene, sets);
+    // A scene too large for this machine is a scene error, before the output folder exists.
+    sph::check_scene_fits(cfg, sph::estimated_particle_count(cfg), sph::available_memory_bytes());
   } catch (const sph::ConfigError& e) {
     fmt::print(stderr, "sph_run: error: {}\n", e.what());
     return ec::scene;

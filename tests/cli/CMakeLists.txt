@@ -51,6 +51,11 @@ endfunction()
 sph_run_test(test_restart "cli: restart: N steps + resume to M steps = M steps, byte for byte (water, sediment, gate + evolving h, leapfrog, Verlet list)")
 sph_run_test(test_kill "cli: kill: SIGKILL mid-checkpoint keeps the previous one, resume is byte-identical; SIGTERM checkpoints, exit 5")
 sph_run_test(test_failures "cli: numerical failures (NaN, dt collapse, wall moved, density, outside) exit 6 naming particle and step; jet removal keeps exact mass")
+sph_run_test(test_extend "cli: extend: a run to 0.05 s resumed with --end-time 0.1 = the straight 0.1 s run, byte for byte")
+set(full_disk "cli: full disk (2 MB tmpfs) and too-large scene: one-line error, exit code, no *.tmp, run.json completed = false")
+sph_run_test(test_full_disk "${full_disk}")
+# It mounts a tmpfs (root): without one it skips (77) after the too-large scene's checks.
+set_tests_properties("${full_disk}" PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME "cli: bridge_scour --resume continues every output byte for byte"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_bridge_resume.sh $<TARGET_FILE:bridge_scour> ${CMAKE_CURRENT_BINARY_DIR}/bridge_resume)
 set_tests_properties("cli: bridge_scour --resume continues every output byte for byte"

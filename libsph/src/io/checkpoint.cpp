@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sph/io/checkpoint.hpp>
@@ -39,16 +40,18 @@ void append(std::string& out, const T& v) {
                            std::strerror(errno));
 }
 
-void write_fd(int fd, const char* p, std::size_t n, const std::string& path) {
+/// write() all of `n` bytes, retrying after EINTR and short writes; false with errno set.
+bool write_fd(int fd, const char* p, std::size_t n) {
   while (n > 0) {
     const ssize_t w = ::write(fd, p, n);
     if (w < 0) {
       if (errno == EINTR) continue;
-      fail_io(path, "write");
+      return false;
     }
     p += w;
     n -= static_cast<std::size_t>(w);
   }
+  return true;
 }
 
 /// The step in checkpoint_NNNNNNNNNN.bin, or -1 for any other name.
@@ -100,19 +103,26 @@ void write_checkpoint(const std::string& path, const CheckpointData& data,
   const std::string tmp = path + ".tmp";
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) fail_io(path, "cannot create '" + tmp + "'");
+  // A failed write (a full disk) closes and removes the .tmp file: no litter in checkpoints/.
+  bool open = true;
+  const auto fail = [&](const std::string& what) {
+    const int err = errno;
+    if (open) ::close(fd);
+    ::unlink(tmp.c_str());
+    errno = err;
+    fail_io(path, what);
+  };
   const std::size_t half = buf.size() / 2;
-  write_fd(fd, buf.data(), half, path);
+  if (!write_fd(fd, buf.data(), half)) fail("write to '" + tmp + "'");
   if (halfway) {
     ::fsync(fd);  // the half-written file is on disk when the hook's test kills us
     halfway();
   }
-  write_fd(fd, buf.data() + half, buf.size() - half, path);
-  if (::fsync(fd) != 0) {
-    ::close(fd);
-    fail_io(path, "fsync of '" + tmp + "'");
-  }
-  if (::close(fd) != 0) fail_io(path, "close of '" + tmp + "'");
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) fail_io(path, "rename of '" + tmp + "'");
+  if (!write_fd(fd, buf.data() + half, buf.size() - half)) fail("write to '" + tmp + "'");
+  if (::fsync(fd) != 0) fail("fsync of '" + tmp + "'");
+  open = false;
+  if (::close(fd) != 0) fail("close of '" + tmp + "'");
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) fail("rename of '" + tmp + "'");
   std::string dir = fs::path(path).parent_path().string();
   if (dir.empty()) dir = ".";
   const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);

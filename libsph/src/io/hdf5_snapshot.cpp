@@ -91,6 +91,15 @@ std::string hdf5_reason() {
   };
   H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, walk, &msg);
   H5Eclear2(H5E_DEFAULT);
+  // The file driver's message spans lines ("file write failed: time = ..., errno = 28, error
+  // message = 'No space left on device', buf = ..."): its first words and the system's message.
+  const std::string key = "error message = '";
+  const auto from = msg.find(key);
+  const auto to = from == std::string::npos ? from : msg.find('\'', from + key.size());
+  if (to != std::string::npos)
+    msg = msg.substr(0, std::min(msg.find(": time ="), msg.find(','))) + ": " +
+          msg.substr(from + key.size(), to - from - key.size());
+  std::replace(msg.begin(), msg.end(), '\n', ' ');
   return msg;
 }
 

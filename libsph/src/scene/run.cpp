@@ -1,15 +1,20 @@
 // run_scene (a scene file's run through the driver, sph/scene/driver.hpp), its estimate for
 // --dry-run, and the run folder's checkpoint records.
+#include <fcntl.h>
 #include <fmt/core.h>
 #include <omp.h>
+#include <unistd.h>
 
 #include <array>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <sph/io/checkpoint.hpp>
 #include <sph/kernels/kernels.hpp>
 #include <sph/scene/driver.hpp>
@@ -97,6 +102,57 @@ void check_resume_dir(const std::string& dir) {
     throw std::runtime_error("cannot resume '" + dir +
                              "': it has no checkpoints/ folder (not a run folder, or a run that "
                              "wrote no checkpoint)");
+}
+
+namespace {
+
+/// Rewrites `path` in place with `text`: true if all of it is on disk.
+bool write_in_place(const std::string& path, const std::string& text) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) return false;
+  const char* p = text.data();
+  std::size_t left = text.size();
+  while (left > 0) {
+    const ssize_t w = ::write(fd, p, left);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) break;
+    p += w;
+    left -= static_cast<std::size_t>(w);
+  }
+  const bool synced = left == 0 && ::fsync(fd) == 0;
+  return ::close(fd) == 0 && synced;
+}
+
+}  // namespace
+
+void record_run_failure(const RunFolder* folder, const std::string& dir,
+                        const std::string& what) try {
+  const std::string path = (fs::path(dir) / "run.json").string();
+  std::string text;
+  if (folder) {
+    io::JsonObject run = folder->record_json();
+    run.set("completed", false).set("failure", what);
+    text = run.str() + "\n";
+  } else {  // the run folder did not open (a --resume on a full disk): the record before it
+    std::ifstream in(path);
+    auto run = nlohmann::ordered_json::parse(in, nullptr, false);
+    if (!run.is_object()) return;  // no record, so none that says completed
+    run["completed"] = false;
+    run["failure"] = what;
+    text = run.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
+  }
+  try {
+    io::write_text_atomic(path, text);
+    return;
+  } catch (const std::exception&) {  // the disk is full: no room for the rewrite's second copy
+  }
+  // In place: truncating first frees the old record's blocks. The whole record, or failing
+  // that, only the failure.
+  if (write_in_place(path, text)) return;
+  io::JsonObject brief;
+  brief.set("completed", false).set("failure", what);
+  write_in_place(path, brief.str() + "\n");
+} catch (...) {  // out of memory: the error itself is reported by the caller
 }
 
 namespace {

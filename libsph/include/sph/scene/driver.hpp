@@ -15,6 +15,7 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <sph/io/checkpoint.hpp>
 #include <sph/scene/restart.hpp>
 #include <sph/scene/run.hpp>
@@ -56,19 +57,28 @@ struct DriveOptions : RunOptions {
   Real sample_interval = 0;
   std::vector<Real> exact_times;  ///< [s] further sample times (a report's times)
   bool checkpoints = true;        ///< the scene's [checkpoint] cadence (a stop always writes one)
-  bool final_checkpoint = true;   ///< with checkpoints: one at time.end (a run to extend)
+  /// With checkpoints: one at time.end (a run to extend; of the state before the last step if
+  /// that step was shortened to land on time.end).
+  bool final_checkpoint = true;
   /// After each step, before the checks (fault injection in the command-line tests).
   std::function<void(Particles<2>&, long step)> after_step;
   /// Half-way through writing each checkpoint (the kill test of the command-line tests).
   std::function<void()> checkpoint_halfway;
 };
 
-/// Runs `sim` (built from `cfg`, not yet stepped) to cfg.time.end, or to the first sample at
-/// which an observer is done, writing into opt.output_dir (prepare_output_dir or
-/// check_resume_dir first). Throws NumericalFailure and std::runtime_error as run_scene does.
+/// An I/O failure (a full disk) in run.json: `completed = false` and `failure = what` added to
+/// `folder`'s record (null: to the record in `dir`, if there is one), rewritten in place if the
+/// atomic rewrite fails too, so that run.json never says a failed run completed (a numerical
+/// failure's StepChecks has recorded it already). Never throws.
+void record_run_failure(const RunFolder* folder, const std::string& dir, const std::string& what);
+
+namespace detail {
+
+/// drive() up to its failure handling: `folder` is the run folder once it is open.
 template <class Sim>
-RunSummary drive(Sim& sim, const SceneConfig& cfg, const DriveOptions& opt,
-                 const std::vector<Observer<Sim>>& observers = {}) {
+RunSummary drive_run(Sim& sim, const SceneConfig& cfg, const DriveOptions& opt,
+                     const std::vector<Observer<Sim>>& observers,
+                     std::unique_ptr<RunFolder>& folder) {
   using clock = std::chrono::steady_clock;
   const auto t_wall0 = clock::now();
   auto& p = sim.particles();
@@ -92,7 +102,6 @@ RunSummary drive(Sim& sim, const SceneConfig& cfg, const DriveOptions& opt,
   };
 
   RunSummary s;
-  std::unique_ptr<RunFolder> folder;
   const auto record = [&] {
     if (!folder->record(step_state(sim), p)) return;
     for (const auto& o : observers)
@@ -117,15 +126,33 @@ RunSummary drive(Sim& sim, const SceneConfig& cfg, const DriveOptions& opt,
       if (o.sample) o.sample(sim);
   }
   s.start_time = sim.time();  // the checkpoint's time after a resume
-  const auto write_checkpoint = [&] {
+  const auto checkpoint_data = [&] {
     io::CheckpointData d;
     save_simulation(d, sim);
     save_run_folder(d, folder->state());
     d.put("run.initial_fluid", fluid0);
     for (const auto& o : observers)
       if (o.save) o.save(d);
-    s.checkpoint =
-        write_run_checkpoint(ck_dir, sim.steps(), d, cfg.checkpoint.keep, opt.checkpoint_halfway);
+    return d;
+  };
+  // A last step shortened to land on time.end is no step of a longer run: a run extended with
+  // --resume (a later time.end) must continue from the state before it, so the steps close to
+  // time.end keep that state in memory and a checkpoint of the shortened end writes it instead.
+  std::optional<io::CheckpointData> before_step;
+  bool shortened_end = false;  // the last step was shortened to land on time.end
+  const auto write_checkpoint = [&] {
+    if (shortened_end && before_step) {
+      s.checkpoint = write_run_checkpoint(ck_dir, sim.steps() - 1, *before_step,
+                                          cfg.checkpoint.keep, opt.checkpoint_halfway);
+      return;
+    }
+    if (shortened_end)  // dt grew more than the window below allows in one step
+      std::fprintf(stderr,
+                   "%s: warning: the checkpoint at t = %.9g s follows a step shortened to land "
+                   "on time.end: a run extended from it is not the longer run bit for bit\n",
+                   opt.program.c_str(), static_cast<double>(sim.time()));
+    s.checkpoint = write_run_checkpoint(ck_dir, sim.steps(), checkpoint_data(), cfg.checkpoint.keep,
+                                        opt.checkpoint_halfway);
   };
   // Checkpoints by simulated time at the multiples of the interval, and by wall time.
   const Real every = opt.checkpoints ? cfg.checkpoint.interval : 0;
@@ -145,7 +172,13 @@ RunSummary drive(Sim& sim, const SceneConfig& cfg, const DriveOptions& opt,
       s.stopped = true;
       break;
     }
+    // The state before a step that may be shortened to land on time.end (within 4 steps of
+    // the last dt limit; dt follows the state, so it rarely grows by more in one step).
+    before_step.reset();
+    if (t_end - sim.time() <= 4 * sim.last_limit_dt() || sim.last_limit_dt() <= 0)
+      before_step = checkpoint_data();
     sim.step(t_next);
+    shortened_end = sim.time() >= t_end - eps && sim.last_dt() < sim.last_limit_dt();
     particle_steps += 2 * static_cast<long>(p.size());  // two force evaluations per step
     if (opt.after_step) opt.after_step(p, sim.steps());
     checks.after_step(p, sim.model(), step_state(sim), sim.last_limit_dt(), *folder, fluid0);
@@ -192,6 +225,9 @@ RunSummary drive(Sim& sim, const SceneConfig& cfg, const DriveOptions& opt,
     s.wall_time = std::chrono::duration<double>(clock::now() - t_wall0).count();
     return s;
   }
+  // The final checkpoint before the final snapshot and `completed = true`: the folder state of a
+  // longer run (its snapshots numbered on from here), and completed only once all is on disk.
+  if (opt.final_checkpoint && (every > 0 || wall_every > 0)) write_checkpoint();
   const int before = folder->snapshots();
   folder->finish(step_state(sim), p, [&](io::JsonObject& run) {
     s.wall_time = std::chrono::duration<double>(clock::now() - t_wall0).count();
@@ -205,8 +241,27 @@ RunSummary drive(Sim& sim, const SceneConfig& cfg, const DriveOptions& opt,
   if (folder->snapshots() > before)  // the final state
     for (const auto& o : observers)
       if (o.output) o.output(sim, before);
-  if (opt.final_checkpoint && (every > 0 || wall_every > 0)) write_checkpoint();
   return s;
+}
+
+}  // namespace detail
+
+/// Runs `sim` (built from `cfg`, not yet stepped) to cfg.time.end, or to the first sample at
+/// which an observer is done, writing into opt.output_dir (prepare_output_dir or
+/// check_resume_dir first). Throws NumericalFailure and std::runtime_error as run_scene does;
+/// on a failure run.json says `completed = false` with the `failure` (record_run_failure).
+template <class Sim>
+RunSummary drive(Sim& sim, const SceneConfig& cfg, const DriveOptions& opt,
+                 const std::vector<Observer<Sim>>& observers = {}) {
+  std::unique_ptr<RunFolder> folder;
+  try {
+    return detail::drive_run(sim, cfg, opt, observers, folder);
+  } catch (const NumericalFailure&) {
+    throw;  // recorded by StepChecks
+  } catch (const std::exception& e) {
+    record_run_failure(folder.get(), opt.output_dir, e.what());
+    throw;
+  }
 }
 
 }  // namespace sph
