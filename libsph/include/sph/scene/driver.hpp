@@ -74,10 +74,11 @@ void record_run_failure(const RunFolder* folder, const std::string& dir, const s
 
 namespace detail {
 
-/// drive() up to its failure handling: `folder` is the run folder once it is open.
+/// drive() up to its failure handling: `opening` is set once the run folder is being written
+/// (after a resume's checkpoint is read and accepted), `folder` is the run folder once it is open.
 template <class Sim>
 RunSummary drive_run(Sim& sim, const SceneConfig& cfg, const DriveOptions& opt,
-                     const std::vector<Observer<Sim>>& observers,
+                     const std::vector<Observer<Sim>>& observers, bool& opening,
                      std::unique_ptr<RunFolder>& folder) {
   using clock = std::chrono::steady_clock;
   const auto t_wall0 = clock::now();
@@ -114,12 +115,14 @@ RunSummary drive_run(Sim& sim, const SceneConfig& cfg, const DriveOptions& opt,
     fluid0 = d.get<Index>("run.initial_fluid");
     for (const auto& o : observers)
       if (o.restore) o.restore(d);
+    opening = true;
     folder = std::make_unique<RunFolder>(cfg, opt.output_dir, opt.command_line, p.size(), &st);
     folder->reindex_snapshots(p);
     s.resumed_from = sim.steps();
     std::printf("%s: resumed from %s (step %ld, t = %.9g s)\n", opt.program.c_str(),
                 d.source.c_str(), sim.steps(), static_cast<double>(sim.time()));
   } else {
+    opening = true;
     folder = std::make_unique<RunFolder>(cfg, opt.output_dir, opt.command_line, p.size());
     record();
     for (const auto& o : observers)
@@ -249,17 +252,20 @@ RunSummary drive_run(Sim& sim, const SceneConfig& cfg, const DriveOptions& opt,
 /// Runs `sim` (built from `cfg`, not yet stepped) to cfg.time.end, or to the first sample at
 /// which an observer is done, writing into opt.output_dir (prepare_output_dir or
 /// check_resume_dir first). Throws NumericalFailure and std::runtime_error as run_scene does;
-/// on a failure run.json says `completed = false` with the `failure` (record_run_failure).
+/// on a failure once the folder is being written, run.json says `completed = false` with the
+/// `failure` (record_run_failure).
 template <class Sim>
 RunSummary drive(Sim& sim, const SceneConfig& cfg, const DriveOptions& opt,
                  const std::vector<Observer<Sim>>& observers = {}) {
+  bool opening = false;
   std::unique_ptr<RunFolder> folder;
   try {
-    return detail::drive_run(sim, cfg, opt, observers, folder);
+    return detail::drive_run(sim, cfg, opt, observers, opening, folder);
   } catch (const NumericalFailure&) {
     throw;  // recorded by StepChecks
   } catch (const std::exception& e) {
-    record_run_failure(folder.get(), opt.output_dir, e.what());
+    // A checkpoint refused on --resume (of another scene) leaves the folder unchanged.
+    if (opening) record_run_failure(folder.get(), opt.output_dir, e.what());
     throw;
   }
 }
