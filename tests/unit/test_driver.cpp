@@ -1,6 +1,7 @@
 // The run driver (sph/scene/driver.hpp): observers sampled at exact times, told of each snapshot,
 // ending a run early; a run stopped by --max-steps and resumed gives its observers the same
-// samples, bit for bit, as the uninterrupted run.
+// samples, bit for bit, as the uninterrupted run, and so does a finished run extended to a later
+// end time.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
@@ -149,4 +150,40 @@ TEST_CASE("driver: stopped by max_steps and resumed, observers continue bit for 
   REQUIRE(resumed.times.size() == straight.times.size());
   CHECK(resumed.times == straight.times);
   CHECK(resumed.speed_sums == straight.speed_sums);  // the same states, bit for bit
+}
+
+TEST_CASE("driver: a finished run extended to a later end time is the longer run, bit for bit",
+          "[driver]") {
+  auto cfg = parse_scene_config(column, "column");
+  cfg.checkpoint.interval = 0.03;  // the final checkpoint is the one to extend
+  const CubicSpline<2> W(cfg.h());
+  DriveOptions opt;
+  opt.progress = false;
+  opt.sample_interval = 0.007;  // 0.05 is no sample time: the short run's last step is shortened
+  Recorder straight, extended;
+  long steps = 0;
+  {
+    Sim sim(cfg, W);
+    opt.output_dir = fresh_dir("longer");
+    steps = drive(sim, cfg, opt, {straight.observer()}).steps;
+  }
+  auto shorter = cfg;
+  shorter.time.end = 0.05;
+  opt.output_dir = fresh_dir("extended");
+  {
+    Sim sim(shorter, W);
+    const RunSummary s = drive(sim, shorter, opt, {extended.observer()});
+    REQUIRE(s.end_time == 0.05);  // the short run still ends exactly at its end time
+    REQUIRE(extended.times.back() == 0.05);
+  }
+  extended = Recorder{};  // the checkpoint brings back what it had before its shortened step
+  {
+    Sim sim(cfg, W);
+    opt.resume = true;
+    const RunSummary s = drive(sim, cfg, opt, {extended.observer()});
+    CHECK(s.steps == steps);
+  }
+  REQUIRE(extended.times.size() == straight.times.size());
+  CHECK(extended.times == straight.times);
+  CHECK(extended.speed_sums == straight.speed_sums);  // the same states, bit for bit
 }
