@@ -24,6 +24,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <sph/io/provenance.hpp>
 #include <sph/io/text_output.hpp>
 #include <sph/scene/config.hpp>
 #include <sph/scene/run.hpp>
@@ -329,8 +330,6 @@ class Runner {
     else if (!fs::exists(part / "summary.json"))
       reason = "bridge_scour wrote no summary.json";
     const bool ok = reason.empty();
-    char host[256] = "";
-    gethostname(host, sizeof host - 1);
     sph::io::JsonObject st;
     st.set("program", "scour_sweep")
         .set("version", sph::io::version())
@@ -343,7 +342,7 @@ class Runner {
         .set("reason", reason)
         .set("runtime_s", runtime)
         .set("threads", threads_)
-        .set("host", std::string(host))
+        .set("host", sph::io::host_name())
         .set("config_hash", k.config_hash)
         .set("log", "bridge_scour.log");
     std::error_code ec;

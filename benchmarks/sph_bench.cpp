@@ -176,11 +176,8 @@ int main(int argc, char** argv) {
       cells_per_support = cfg.neighbors.cells_per_support;
       sort_interval = cfg.neighbors.sort_interval;
       skin = cfg.neighbors.skin;
-      integrator = cfg.numerics.integrator == sph::Integrator::leapfrog ? "leapfrog" : "symplectic";
-      const auto vi = cfg.numerics.viscous_integration;
-      viscous = vi == sph::ViscousIntegration::explicit_  ? "explicit"
-                : vi == sph::ViscousIntegration::implicit ? "implicit"
-                                                          : "implicit_excess";
+      integrator = sph::to_string(cfg.numerics.integrator);
+      viscous = sph::to_string(cfg.numerics.viscous_integration);
     }
   } catch (const sph::ConfigError& e) {
     fmt::print(stderr, "sph_bench: error: {}\n", e.what());
@@ -217,35 +214,33 @@ int main(int argc, char** argv) {
     getrusage(RUSAGE_SELF, &usage);
     const double rss = 1024.0 * static_cast<double>(usage.ru_maxrss);  // peak RSS [bytes]
     sph::io::JsonObject o;
-    {
-      o.set("benchmark", !config.empty() ? "scene " + cfg.source
-                         : sediment      ? "dam_break_sediment_bed"
-                                         : "dam_break_water")
-          .set("dp_m", dp)
-          .set("h_over_dx", h_over_dx);
-      o.set("kernel", kernel).set("threads", omp_get_max_threads());
-      o.set("cells_per_support", cells_per_support).set("sort_interval", sort_interval);
-      o.set("skin", skin).set("list_builds", sim.list_builds() - builds0);
-      o.set("particles", n).set("steps", static_cast<long>(steps));
-      o.set("integrator", integrator)
-          .set("force_evaluations_per_step", evals_per_step)
-          .set("simulated_time_s", sim.time() - t_sim0);
-      o.set("wall_time_s", wall).set("particle_steps_per_second", pss);
-      o.set("pair_interactions_per_second", ips);
-      o.set("interactions_per_particle", static_cast<double>(pairs) / n);
-      o.set("peak_rss_bytes", rss).set("peak_rss_bytes_per_particle", rss / n);
-      o.set("ms_per_step_grid", (after.grid - before.grid) * per);
-      o.set("ms_per_step_sort", (after.sort - before.sort) * per);
-      o.set("ms_per_step_eos_walls", (after.boundary - before.boundary) * per);
-      o.set("ms_per_step_rheology", (after.rheology - before.rheology) * per);
-      o.set("ms_per_step_stress", (after.stress - before.stress) * per);
-      o.set("ms_per_step_continuity_momentum", (after.rates - before.rates) * per);
-      o.set("ms_per_step_integrate", (after.integrate - before.integrate) * per);
-      o.set("ms_per_step_viscous_solve", (after.viscous_solve - before.viscous_solve) * per);
-      o.set("viscous_integration", viscous).set("viscosity_cap_Pa_s", cap);
-      o.set("cg_iterations_per_step", cg_per_step);
-      o.set("wall_time_per_simulated_second_s", wall / (sim.time() - t_sim0));
-    }
+    o.set("benchmark", !config.empty() ? "scene " + cfg.source
+                       : sediment      ? "dam_break_sediment_bed"
+                                       : "dam_break_water")
+        .set("dp_m", dp)
+        .set("h_over_dx", h_over_dx);
+    o.set("kernel", kernel).set("threads", omp_get_max_threads());
+    o.set("cells_per_support", cells_per_support).set("sort_interval", sort_interval);
+    o.set("skin", skin).set("list_builds", sim.list_builds() - builds0);
+    o.set("particles", n).set("steps", static_cast<long>(steps));
+    o.set("integrator", integrator)
+        .set("force_evaluations_per_step", evals_per_step)
+        .set("simulated_time_s", sim.time() - t_sim0);
+    o.set("wall_time_s", wall).set("particle_steps_per_second", pss);
+    o.set("pair_interactions_per_second", ips);
+    o.set("interactions_per_particle", static_cast<double>(pairs) / n);
+    o.set("peak_rss_bytes", rss).set("peak_rss_bytes_per_particle", rss / n);
+    o.set("ms_per_step_grid", (after.grid - before.grid) * per);
+    o.set("ms_per_step_sort", (after.sort - before.sort) * per);
+    o.set("ms_per_step_eos_walls", (after.boundary - before.boundary) * per);
+    o.set("ms_per_step_rheology", (after.rheology - before.rheology) * per);
+    o.set("ms_per_step_stress", (after.stress - before.stress) * per);
+    o.set("ms_per_step_continuity_momentum", (after.rates - before.rates) * per);
+    o.set("ms_per_step_integrate", (after.integrate - before.integrate) * per);
+    o.set("ms_per_step_viscous_solve", (after.viscous_solve - before.viscous_solve) * per);
+    o.set("viscous_integration", viscous).set("viscosity_cap_Pa_s", cap);
+    o.set("cg_iterations_per_step", cg_per_step);
+    o.set("wall_time_per_simulated_second_s", wall / (sim.time() - t_sim0));
     if (!output.empty()) {
       try {
         sph::io::write_text_atomic(output, o.str() + "\n");

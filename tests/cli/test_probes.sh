@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # [[probes]]: configs/hydrostatic.toml's probes read the settling tank's pressure, averaged over
-# its last 0.5 s, within 1% of rho0 g (H - y) inside the water (the floor probe, which reads the
-# fluid above the wall, within 3%: its kernel sum sees the fluid's lowest layers only), probes.csv has its units and one row per
+# its last 0.5 s, within 1% of rho0 g (H - y) inside the water; the floor probe reads the fluid
+# above the wall, whose kernel-weighted mean height lies below h, so it reads at most rho0 g h
+# low (h / H = 3.25% at dx = 1 cm, h = 1.3 dx, H = 0.4 m); probes.csv has its units and one row per
 # point and sample, and a run stopped by --max-steps and resumed writes the same probes.csv.
 #   test_probes.sh SPH_RUN SOURCE_DIR WORK
 set -eu
@@ -33,7 +34,7 @@ for (probe, point), rs in sorted(late.items()):
     p = sum(float(r["p_Pa"]) for r in rs) / len(rs)
     exact = rho0 * g * (H - y)
     err = abs(p - exact) / exact
-    tol = 0.03 if probe == "floor" else 0.01
+    tol = 1.3 * 0.01 / H if probe == "floor" else 0.01  # floor: h / H, see the top
     print(f"  {probe}[{point}] y = {y:.3f} m: mean p over {len(rs)} samples {p:.1f} Pa, "
           f"rho0 g (H - y) = {exact:.1f} Pa, error {100 * err:.2f}%, kernel sum {rs[-1]['kernel_sum']}")
     assert err < tol, (probe, point, p, exact)

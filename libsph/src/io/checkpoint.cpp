@@ -13,6 +13,8 @@
 #include <sph/io/checkpoint.hpp>
 #include <stdexcept>
 
+#include "fd_write.hpp"
+
 namespace sph::io {
 namespace {
 
@@ -38,20 +40,6 @@ void append(std::string& out, const T& v) {
 [[noreturn]] void fail_io(const std::string& path, const std::string& what) {
   throw std::runtime_error("cannot write checkpoint '" + path + "': " + what + ": " +
                            std::strerror(errno));
-}
-
-/// write() all of `n` bytes, retrying after EINTR and short writes; false with errno set.
-bool write_fd(int fd, const char* p, std::size_t n) {
-  while (n > 0) {
-    const ssize_t w = ::write(fd, p, n);
-    if (w < 0) {
-      if (errno == EINTR) continue;
-      return false;
-    }
-    p += w;
-    n -= static_cast<std::size_t>(w);
-  }
-  return true;
 }
 
 /// The step in checkpoint_NNNNNNNNNN.bin, or -1 for any other name.
@@ -113,12 +101,18 @@ void write_checkpoint(const std::string& path, const CheckpointData& data,
     fail_io(path, what);
   };
   const std::size_t half = buf.size() / 2;
-  if (!write_fd(fd, buf.data(), half)) fail("write to '" + tmp + "'");
+  const auto write = [&](const char* data, std::size_t n) {
+    if (const int err = detail::write_all(fd, data, n); err != 0) {
+      errno = err;
+      fail("write to '" + tmp + "'");
+    }
+  };
+  write(buf.data(), half);
   if (halfway) {
     ::fsync(fd);  // the half-written file is on disk when the hook's test kills us
     halfway();
   }
-  if (!write_fd(fd, buf.data() + half, buf.size() - half)) fail("write to '" + tmp + "'");
+  write(buf.data() + half, buf.size() - half);
   if (::fsync(fd) != 0) fail("fsync of '" + tmp + "'");
   open = false;
   if (::close(fd) != 0) fail("close of '" + tmp + "'");

@@ -9,23 +9,9 @@
 #include <sph/io/console_log.hpp>
 #include <stdexcept>
 
+#include "fd_write.hpp"
+
 namespace sph::io {
-namespace {
-
-/// Writes all of `n` bytes to `fd`; false on an error (a closed console, a full disk).
-bool write_all(int fd, const char* data, ssize_t n) {
-  while (n > 0) {
-    const ssize_t w = ::write(fd, data, static_cast<std::size_t>(n));
-    if (w < 0 && errno == EINTR) continue;
-    if (w <= 0) return false;
-    data += w;
-    n -= w;
-  }
-  return true;
-}
-
-}  // namespace
-
 ConsoleLog::ConsoleLog(const std::string& path, bool append) {
   file_ =
       ::open(path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC | (append ? O_APPEND : O_TRUNC), 0644);
@@ -74,8 +60,8 @@ void ConsoleLog::drain() {
         --open;
         continue;
       }
-      if (saved_[s] >= 0) write_all(saved_[s], buf, n);
-      if (to_file) to_file = write_all(file_, buf, n);
+      if (saved_[s] >= 0) detail::write_all(saved_[s], buf, static_cast<std::size_t>(n));
+      if (to_file) to_file = detail::write_all(file_, buf, static_cast<std::size_t>(n)) == 0;
     }
   }
 }

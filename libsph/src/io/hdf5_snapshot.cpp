@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <numeric>
 #include <set>
 #include <sph/io/hdf5_snapshot.hpp>
 #include <stdexcept>
@@ -162,6 +163,10 @@ void check_fields(const std::string& path, Index n, const std::vector<FieldView>
     if (f.name.empty() || f.name == "." || f.name.find('/') != std::string::npos) {
       throw std::invalid_argument("write_snapshot: invalid dataset name '" + f.name + "' for '" +
                                   path + "'");
+    }
+    if (f.name == kConnectivity) {
+      throw std::invalid_argument("write_snapshot: dataset name '" + f.name +
+                                  "' is the writer's own (file '" + path + "')");
     }
     if (!seen.insert(f.name).second) {
       throw std::invalid_argument("write_snapshot: duplicate dataset '" + f.name + "' for '" +
@@ -333,13 +338,9 @@ void write_snapshot(const std::string& path, double time, long step, Index n,
                     const std::vector<FieldView>& fields,
                     const std::vector<std::string>& phase_names) {
   check_fields(path, n, fields);
-  for (const auto& f : fields)
-    if (f.name == kConnectivity)
-      throw std::invalid_argument("write_snapshot: dataset name '" + f.name +
-                                  "' is the writer's own (file '" + path + "')");
   // One vertex cell per particle: the XDMF's Polyvertex topology reads its connectivity here.
   std::vector<std::int32_t> vertices(static_cast<std::size_t>(n));
-  for (Index i = 0; i < n; ++i) vertices[static_cast<std::size_t>(i)] = i;
+  std::iota(vertices.begin(), vertices.end(), 0);
   const FieldView connectivity{kConnectivity, DType::i32, 1, vertices.data(), ""};
   ErrorSilencer silence;
   const std::string tmp = path + ".tmp";

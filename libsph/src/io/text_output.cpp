@@ -12,6 +12,8 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "fd_write.hpp"
+
 #ifndef SPH_VERSION
 #define SPH_VERSION "0.0.0"
 #endif
@@ -52,20 +54,8 @@ void append_csv_number(std::string& out, double v) {
   out += buf;
 }
 
-/// write() all of `text`, retrying after EINTR and short writes. Returns 0 or an errno value.
 int write_all(int fd, const std::string& text) {
-  const char* p = text.data();
-  std::size_t left = text.size();
-  while (left > 0) {
-    const ssize_t w = ::write(fd, p, left);
-    if (w < 0) {
-      if (errno == EINTR) continue;
-      return errno;
-    }
-    p += w;
-    left -= static_cast<std::size_t>(w);
-  }
-  return 0;
+  return detail::write_all(fd, text.data(), text.size());
 }
 
 }  // namespace
@@ -226,6 +216,13 @@ std::string JsonObject::str() const {
   Json out = Json::object();
   for (const auto& [key, value] : items_) out[key] = Json::parse(value);
   return dump(out, 2);
+}
+
+bool write_text_in_place(const std::string& path, const std::string& text) noexcept {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) return false;
+  const bool synced = write_all(fd, text) == 0 && ::fsync(fd) == 0;
+  return ::close(fd) == 0 && synced;
 }
 
 void JsonObject::write(const std::string& path) const { write_text_atomic(path, str() + "\n"); }

@@ -188,10 +188,12 @@ void read_phases(const Context& ctx, toml::table& root, SceneConfig& cfg) {
                "shears the surface): this scene has none; use \"none\"");
 }
 
-/// Checks that [lo, hi] of entry `t` is inside the domain (tolerance kTol), widened along x by
-/// `wide_lo` at x_min and `wide_hi` at x_max (walls under open boundaries' buffers).
+/// Checks that [lo, hi] of entry `t` (its keys `lo_key`, `hi_key`) is inside the domain
+/// (tolerance kTol), widened along x by `wide_lo` at x_min and `wide_hi` at x_max (walls under
+/// open boundaries' buffers). A point: lo = hi, both keys its own.
 void require_inside_domain(const Table& t, const SceneConfig& cfg, const Vec2& lo, const Vec2& hi,
-                           Real wide_lo = 0, Real wide_hi = 0) {
+                           Real wide_lo = 0, Real wide_hi = 0, std::string_view lo_key = "min",
+                           std::string_view hi_key = "max") {
   const Vec2 dmin = cfg.domain.min - Vec2(wide_lo, 0), dmax = cfg.domain.max + Vec2(wide_hi, 0);
   const std::string note =
       wide_lo > 0 || wide_hi > 0
@@ -201,15 +203,15 @@ void require_inside_domain(const Table& t, const SceneConfig& cfg, const Vec2& l
                 num(wide_lo), num(wide_hi))
           : "";
   if (!(lo.array() >= dmin.array() - kTol).all())
-    t.fail("min", fmt::format("{} = {} m is outside the domain: must be >= {} m (tolerance {} "
-                              "m{})",
-                              t.key_path("min"), vec(lo),
-                              note.empty() ? "domain.min = " + vec(dmin) : vec(dmin), kTol, note));
+    t.fail(lo_key, fmt::format("{} = {} m is outside the domain: must be >= {} m (tolerance {} "
+                               "m{})",
+                               t.key_path(lo_key), vec(lo),
+                               note.empty() ? "domain.min = " + vec(dmin) : vec(dmin), kTol, note));
   if (!(hi.array() <= dmax.array() + kTol).all())
-    t.fail("max", fmt::format("{} = {} m is outside the domain: must be <= {} m (tolerance {} "
-                              "m{})",
-                              t.key_path("max"), vec(hi),
-                              note.empty() ? "domain.max = " + vec(dmax) : vec(dmax), kTol, note));
+    t.fail(hi_key, fmt::format("{} = {} m is outside the domain: must be <= {} m (tolerance {} "
+                               "m{})",
+                               t.key_path(hi_key), vec(hi),
+                               note.empty() ? "domain.max = " + vec(dmax) : vec(dmax), kTol, note));
 }
 
 void require_max_above_min(const Table& t, const Vec2& lo, const Vec2& hi) {
@@ -357,13 +359,8 @@ void read_probes(const Context& ctx, toml::table& root, SceneConfig& cfg) {
                                   t.key_path("count"), pr.count, t.key_path("end")));
       pr.end = pr.start;
     }
-    for (const char* key : {"start", "end"}) {
-      const Vec2& x = std::string_view(key) == "start" ? pr.start : pr.end;
-      if (!(x.array() >= cfg.domain.min.array() - kTol).all() ||
-          !(x.array() <= cfg.domain.max.array() + kTol).all())
-        t.fail(key, fmt::format("{} = {} m is outside the domain {} m", t.key_path(key), vec(x),
-                                box({cfg.domain.min, cfg.domain.max})));
-    }
+    require_inside_domain(t, cfg, pr.start, pr.start, 0, 0, "start", "start");
+    require_inside_domain(t, cfg, pr.end, pr.end, 0, 0, "end", "end");
     cfg.probes.push_back(pr);
   }
 }

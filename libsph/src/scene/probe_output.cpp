@@ -1,7 +1,6 @@
 // probes.csv (see sph/scene/probe_output.hpp).
 #include <fmt/core.h>
 
-#include <cmath>
 #include <limits>
 #include <sph/diag/probes.hpp>
 #include <sph/io/text_output.hpp>
@@ -13,7 +12,11 @@ namespace sph {
 
 ProbeOutput::ProbeOutput(const SceneConfig& cfg, const std::string& path, long keep_bytes,
                          std::vector<Real> next)
-    : cfg_(cfg), next_(std::move(next)) {
+    : probes_(cfg.probes),
+      kernel_(cfg.discretisation.kernel),
+      h_(cfg.h()),
+      start_(cfg.time.start),
+      next_(std::move(next)) {
   const std::vector<std::string> cols = {"time_s",     "probe",     "point",      "x_m",
                                          "y_m",        "p_Pa",      "vx_m_per_s", "vy_m_per_s",
                                          "kernel_sum", "neighbours"};
@@ -21,7 +24,9 @@ ProbeOutput::ProbeOutput(const SceneConfig& cfg, const std::string& path, long k
     csv_ = std::make_unique<io::CsvWriter>(path, cols, keep_bytes);
   else
     csv_ = std::make_unique<io::CsvWriter>(path, cols);
-  next_.resize(cfg.probes.size(), -std::numeric_limits<Real>::infinity());
+  next_.resize(probes_.size(), -std::numeric_limits<Real>::infinity());
+  for (const ProbeConfig& pr : probes_)
+    for (int i = 0; i < pr.count; ++i) points_.push_back(pr.point(i));
 }
 
 ProbeOutput::~ProbeOutput() = default;
@@ -30,30 +35,27 @@ long ProbeOutput::bytes() const { return csv_->bytes(); }
 
 void ProbeOutput::record(Real t, const Particles<2>& p) {
   const Real eps = 1e-12;
-  std::vector<Vec2> points;  // of the probes due now
-  std::vector<std::size_t> due;
-  for (std::size_t k = 0; k < cfg_.probes.size(); ++k) {
-    if (t < next_[k] - eps) continue;
-    due.push_back(k);
-    for (int i = 0; i < cfg_.probes[k].count; ++i) points.push_back(cfg_.probes[k].point(i));
-  }
-  if (due.empty()) return;
-  with_kernel<2>(cfg_.discretisation.kernel, cfg_.h(), [&](const auto& W) {
-    const ProbeBins bins(p, points, W.support());
-    std::size_t at = 0;
-    for (std::size_t k : due) {
-      const ProbeConfig& pr = cfg_.probes[k];
-      for (int i = 0; i < pr.count; ++i, ++at) {
-        const ProbeValue q = probe_value(p, W, bins, points[at]);
+  const auto due = [&](std::size_t k) { return t >= next_[k] - eps; };
+  bool any = false;
+  for (std::size_t k = 0; k < probes_.size(); ++k) any = any || due(k);
+  if (!any) return;
+  with_kernel<2>(kernel_, h_, [&](const auto& W) {
+    const ProbeBins bins(p, points_, W.support());
+    std::size_t at = 0;  // the first point of probe k in points_
+    for (std::size_t k = 0; k < probes_.size(); at += probes_[k].count, ++k) {
+      if (!due(k)) continue;
+      const ProbeConfig& pr = probes_[k];
+      for (int i = 0; i < pr.count; ++i) {
+        const Vec2& x = points_[at + i];
+        const ProbeValue q = probe_value(p, W, bins, x);
         const bool wet = q.neighbours > 0;
-        csv_->row_text({fmt::format("{:.9g}", t), pr.name, fmt::format("{}", i),
-                        fmt::format("{:.6g}", points[at][0]), fmt::format("{:.6g}", points[at][1]),
-                        wet ? fmt::format("{:.9g}", q.p) : "",
-                        wet ? fmt::format("{:.6g}", q.v[0]) : "",
-                        wet ? fmt::format("{:.6g}", q.v[1]) : "",
-                        fmt::format("{:.4f}", q.kernel_sum), fmt::format("{}", q.neighbours)});
+        csv_->row_text(
+            {fmt::format("{:.9g}", t), pr.name, fmt::format("{}", i), fmt::format("{:.6g}", x[0]),
+             fmt::format("{:.6g}", x[1]), wet ? fmt::format("{:.9g}", q.p) : "",
+             wet ? fmt::format("{:.6g}", q.v[0]) : "", wet ? fmt::format("{:.6g}", q.v[1]) : "",
+             fmt::format("{:.4f}", q.kernel_sum), fmt::format("{}", q.neighbours)});
       }
-      next_[k] = next_multiple(t, cfg_.time.start, pr.interval, eps);
+      next_[k] = next_multiple(t, start_, pr.interval, eps);
     }
   });
 }

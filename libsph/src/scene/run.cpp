@@ -1,12 +1,9 @@
 // run_scene (a scene file's run through the driver, sph/scene/driver.hpp), its estimate for
 // --dry-run, and the run folder's checkpoint records.
-#include <fcntl.h>
 #include <fmt/core.h>
 #include <omp.h>
-#include <unistd.h>
 
 #include <array>
-#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -110,27 +107,6 @@ void check_resume_dir(const std::string& dir) {
                              "wrote no checkpoint)");
 }
 
-namespace {
-
-/// Rewrites `path` in place with `text`: true if all of it is on disk.
-bool write_in_place(const std::string& path, const std::string& text) {
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) return false;
-  const char* p = text.data();
-  std::size_t left = text.size();
-  while (left > 0) {
-    const ssize_t w = ::write(fd, p, left);
-    if (w < 0 && errno == EINTR) continue;
-    if (w <= 0) break;
-    p += w;
-    left -= static_cast<std::size_t>(w);
-  }
-  const bool synced = left == 0 && ::fsync(fd) == 0;
-  return ::close(fd) == 0 && synced;
-}
-
-}  // namespace
-
 void record_run_failure(const RunFolder* folder, const std::string& dir,
                         const std::string& what) try {
   const std::string path = (fs::path(dir) / "run.json").string();
@@ -154,10 +130,10 @@ void record_run_failure(const RunFolder* folder, const std::string& dir,
   }
   // In place: truncating first frees the old record's blocks. The whole record, or failing
   // that, only the failure.
-  if (write_in_place(path, text)) return;
+  if (io::write_text_in_place(path, text)) return;
   io::JsonObject brief;
   brief.set("completed", false).set("failure", what);
-  write_in_place(path, brief.str() + "\n");
+  io::write_text_in_place(path, brief.str() + "\n");
 } catch (...) {  // out of memory: the error itself is reported by the caller
 }
 

@@ -58,6 +58,10 @@ std::string json_quote(const std::string& s);
 /// Writes `text` to PATH.tmp, fsyncs it, renames it to PATH and fsyncs the folder, so PATH is
 /// always either the old or the new complete file. Throws std::runtime_error naming PATH.
 void write_text_atomic(const std::string& path, const std::string& text);
+/// Rewrites `path` with `text` in place (truncate, write, fsync): where write_text_atomic cannot
+/// (a full disk has no room for the second copy; truncating first frees the old one's blocks).
+/// True if all of it is on disk; never throws.
+bool write_text_in_place(const std::string& path, const std::string& text) noexcept;
 
 /// The library's version string and the git hash it was built from.
 const char* version() noexcept;

@@ -28,7 +28,10 @@ class ProbeOutput {
   const std::vector<Real>& next() const noexcept { return next_; }
 
  private:
-  SceneConfig cfg_;
+  std::vector<ProbeConfig> probes_;
+  std::string kernel_;
+  Real h_, start_;            ///< [m] smoothing length, [s] time.start
+  std::vector<Vec2> points_;  ///< [m] every probe's points, probe by probe
   std::unique_ptr<io::CsvWriter> csv_;
   std::vector<Real> next_;  ///< [s] each probe's next sample time (-inf: not sampled yet)
 };

@@ -21,7 +21,7 @@ namespace io {
 class CsvWriter;
 class XdmfSeries;
 }  // namespace io
-class ProbeOutput;  // namespace io
+class ProbeOutput;
 
 /// Where a run is: simulated time [s], steps taken, the last step [s] and what limited it.
 /// With implicit viscosity, the last step's solve and the run's totals.
