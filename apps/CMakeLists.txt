@@ -29,7 +29,7 @@ add_executable(bridge_scour bridge_scour.cpp)
 target_link_libraries(bridge_scour PRIVATE sph_apps sph::sph CLI11::CLI11 fmt::fmt OpenMP::OpenMP_CXX)
 
 # scour_sweep: bridge_scour over opening heights x sediment densities (docs/bridge.md, "Sweeps").
-add_executable(scour_sweep scour_sweep.cpp sweep/merge.cpp)
+add_executable(scour_sweep scour_sweep.cpp sweep/merge.cpp sweep/plan.cpp)
 target_link_libraries(scour_sweep PRIVATE sph_apps sph::sph CLI11::CLI11 fmt::fmt)
 add_dependencies(scour_sweep bridge_scour)  # it runs the bridge_scour next to it
 
@@ -48,7 +48,8 @@ set_target_properties(${SPH_INSTALLED_APPS} PROPERTIES INSTALL_RPATH "$ORIGIN/..
 install(TARGETS ${SPH_INSTALLED_APPS} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 set(SPH_SHARE ${CMAKE_INSTALL_DATADIR}/libsph)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/configs/ DESTINATION ${SPH_SHARE}/configs)
-file(GLOB SPH_APP_SCRIPTS ${PROJECT_SOURCE_DIR}/scripts/*.py ${PROJECT_SOURCE_DIR}/scripts/*.slurm)
+file(GLOB SPH_APP_SCRIPTS ${PROJECT_SOURCE_DIR}/scripts/*.py ${PROJECT_SOURCE_DIR}/scripts/*.slurm
+     ${PROJECT_SOURCE_DIR}/scripts/scour_sweep_submit.sh)
 install(PROGRAMS ${SPH_APP_SCRIPTS} DESTINATION ${SPH_SHARE}/scripts)
 file(GLOB SPH_REFERENCE_DATA ${PROJECT_SOURCE_DIR}/tests/data/*.txt)
 install(FILES ${SPH_REFERENCE_DATA} DESTINATION ${SPH_SHARE}/tests/data)

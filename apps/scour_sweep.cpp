@@ -1,14 +1,16 @@
 // scour_sweep: bridge_scour over a grid of opening heights x sediment densities (the seed
 // paper's section 5), each case a bridge_scour subprocess in its own folder.
 //   scour_sweep --config FILE --output OUT [--jobs J] [--threads T] [--set key=value ...] [--dx DX]
-//   scour_sweep ... --list | --case K | --merge          (distributed mode: Slurm, GNU parallel)
+//   scour_sweep ... --list | --list-unfinished | --case K | --merge   (distributed: Slurm,
+//   parallel)
 // (--threads-per-case: the old spelling of --threads.) Local mode prints "k of N cases done, ETA"
 // as cases finish. Writes OUT/case_K_hbHB_rhoRHO/ (bridge_scour's run folder with its run.log,
 // bridge_scour.log, status.json),
 // OUT/sweep.csv, OUT/sweep.json, OUT/scour_vs_hb.png and OUT/scour_vs_rho.png
 // (scripts/plot_sweep.py). docs/bridge.md ("Sweeps") describes the modes and every output.
 // Exit codes: 0 every case done, 1 usage error, 2 sweep- or scene-file error (nothing written),
-// 3 output-folder error, 4 a case failed or (--merge) is not finished.
+// 3 output-folder error, 4 a case failed or (--merge) is not finished, 5 stopped by a signal
+// (SIGINT, SIGTERM, SIGHUP, SIGUSR1: the running cases checkpoint; the next run resumes them).
 #include <fcntl.h>
 #include <fmt/core.h>
 #include <omp.h>
@@ -41,6 +43,8 @@
 #include "sweep/app_helpers.hpp"
 #include "sweep/case_state.hpp"
 #include "sweep/merge.hpp"
+#include "sweep/plan.hpp"
+#include "sweep/stop_signals.hpp"
 #include "sweep/subprocess.hpp"
 #include "sweep/sweep_config.hpp"
 
@@ -57,6 +61,7 @@ using sweep::Folders;
 using sweep::hms;
 using sweep::message_of;
 using sweep::override_path;
+using sweep::Plan;
 
 namespace ec = sph::exit_code;
 
@@ -68,136 +73,14 @@ struct Options {
   double dx = -1;             ///< [m] --dx; < 0: the scene's
   int ensemble = 0;           ///< --ensemble N: overrides the sweep file's; 0: the file's
   int slurm_cpus = 0;         ///< SLURM_CPUS_PER_TASK, 0 if unset
-  bool list = false, merge = false;
+  bool list = false, list_unfinished = false, merge = false;
   int case_index = -1;
   std::string app;  ///< bridge_scour; "" = next to this executable
   bool quiet = false;
 };
 
-struct Plan {
-  sph::SweepConfig sweep;
-  std::string scene;              ///< absolute path of the base scene
-  std::string sediment_phase;     ///< the [bridge] table's sediment phase
-  std::vector<std::string> sets;  ///< every case's overrides: the sweep file's, the command line's
-  std::vector<Case> cases;
-};
-
-/// 64-bit FNV-1a, as 16 hex digits: stable across runs, builds and machines.
-std::string fnv1a(const std::string& s) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  for (unsigned char ch : s) h = (h ^ ch) * 0x100000001b3ull;
-  return fmt::format("{:016x}", h);
-}
-
-/// The base scene with the sweep's and the command line's overrides. An error caused by one of
-/// the sweep file's `set` entries, or a scene file that cannot be opened, names the sweep file.
-sph::SceneConfig load_base_scene(const Plan& plan, std::size_t n_file_sets) {
-  try {
-    return sph::apps::load_app_scene(plan.scene, plan.sets);
-  } catch (const sph::ConfigError& e) {
-    if (e.file() != "--set") {
-      if (e.line() == 0 && e.key().empty() && !fs::exists(plan.scene))
-        throw sph::ConfigError(plan.sweep.source, "scene", e.what());
-      throw;
-    }
-    for (std::size_t k = plan.sets.size(); k-- > 0;) {
-      const std::string path = override_path(plan.sets[k]);
-      if (e.key().rfind(path, 0) != 0 && path.rfind(e.key(), 0) != 0) continue;
-      if (k >= n_file_sets) break;  // the command line's: the error says "--set" already
-      throw sph::ConfigError(plan.sweep.source, fmt::format("set[{}]", k),
-                             fmt::format("\"{}\": {}", plan.sets[k], message_of(e)));
-    }
-    throw;
-  }
-}
-
-/// The scene of one case. The base scene is valid, so an error is the case's hb or rho_s: it
-/// names the sweep file's list that holds the culprit.
-sph::SceneConfig load_case_scene(const Plan& plan, const Case& k) {
-  try {
-    return sph::apps::load_app_scene(plan.scene, k.sets);
-  } catch (const sph::ConfigError& e) {
-    std::vector<std::string> hb_only = plan.sets;
-    hb_only.push_back(k.sets[plan.sets.size()]);  // bridge.opening_height=HB
-    bool hb_bad = false;
-    try {
-      sph::apps::load_app_scene(plan.scene, hb_only);
-    } catch (const sph::ConfigError&) {
-      hb_bad = true;
-    }
-    throw sph::ConfigError(
-        plan.sweep.source, hb_bad ? "opening_heights" : "sediment_densities",
-        fmt::format("case {} (hb = {} m, rho_s = {} kg/m^3) is not a valid scene: {}", k.c.index,
-                    k.c.opening_height, k.c.sediment_density, e.what()));
-  }
-}
-
-/// Reads and checks the sweep file, the base scene and every case's scene: any problem throws
-/// ConfigError before anything is written.
-Plan make_plan(const Options& opt) {
-  Plan plan;
-  plan.sweep = sph::load_sweep_config(opt.config);
-  if (opt.ensemble > 0) plan.sweep.ensemble = opt.ensemble;
-  const std::string scene = plan.sweep.scene.empty()
-                                ? sph::apps::resource_path("configs/bridge_scour.toml")
-                                : plan.sweep.scene;
-  plan.scene = fs::absolute(scene).lexically_normal().string();
-  std::vector<std::string> sets = plan.sweep.sets;
-  for (const std::string& s : opt.sets) {
-    if (s.find('=') == std::string::npos || override_path(s).empty())
-      throw sph::ConfigError("--set", s,
-                             "malformed override; expected key=value, e.g. time.end=0.5");
-    if (override_path(s) == "bridge.opening_height")
-      throw sph::ConfigError(
-          "--set", "bridge.opening_height",
-          "the sweep sets it: list the values in 'opening_heights' of " + opt.config);
-    sets.push_back(s);
-  }
-  plan.sets = sets;
-  const std::size_t n_file = plan.sweep.sets.size();
-  const sph::SceneConfig base = load_base_scene(plan, n_file);
-  if (!sph::apps::bridge_config(base).enabled)
-    throw sph::ConfigError(plan.sweep.source, "scene",
-                           fmt::format("{} has no [bridge] table: scour_sweep runs bridge_scour, "
-                                       "whose scenes do (see configs/bridge_scour.toml)",
-                                       plan.scene));
-  plan.sediment_phase = sph::apps::bridge_config(base).sediment_phase;
-  if (base.phase_index(plan.sediment_phase) < 0)
-    throw sph::ConfigError(plan.scene, "bridge.sediment_phase",
-                           "names phase \"" + plan.sediment_phase + "\", which is not in [phases]");
-  const std::string rho_key = "phases." + plan.sediment_phase + ".rho0";
-  for (std::size_t k = 0; k < sets.size(); ++k)
-    if (override_path(sets[k]) == rho_key)
-      throw k < n_file
-          ? sph::ConfigError(plan.sweep.source, fmt::format("set[{}]", k),
-                             "\"" + sets[k] +
-                                 "\" sets the sweep's own axis; list the values in "
-                                 "'sediment_densities' instead")
-          : sph::ConfigError(
-                "--set", rho_key,
-                "the sweep sets it: list the values in 'sediment_densities' of " + opt.config);
-  for (const sph::SweepCase& c : plan.sweep.cases()) {
-    Case k{c, sets, {}};
-    for (const std::string& s :
-         sph::sweep_case_overrides(c, plan.sediment_phase, plan.sweep.perturbation))
-      k.sets.push_back(s);
-    k.config_hash = fnv1a(load_case_scene(plan, k).resolved_json);
-    plan.cases.push_back(std::move(k));
-  }
-  return plan;
-}
-
-// ---------------------------------------------------------------------------------------------
-// Case folders
-
 // ---------------------------------------------------------------------------------------------
 // Running cases
-
-std::string describe(const Case& k) {
-  return fmt::format("case {} (hb = {} m, rho_s = {} kg/m^3{})", k.c.index, k.c.opening_height,
-                     k.c.sediment_density,
-                     k.c.member >= 0 ? fmt::format(", ensemble member {}", k.c.member) : "");
-}
 
 class Runner {
  public:
@@ -216,7 +99,7 @@ class Runner {
       const Case& k = plan_.cases[static_cast<std::size_t>(i)];
       const CaseState s = case_state(folders_, k);
       if (s.status == "ok") {
-        say("{} finished earlier: skipped", describe(k));
+        say("{} finished earlier: skipped", describe(plan_, k));
         ++earlier_;
         continue;
       }
@@ -228,32 +111,46 @@ class Runner {
       say("{} case{} to run, {} at a time with {} thread{} each", todo.size(),
           todo.size() == 1 ? "" : "s", jobs, threads_, threads_ == 1 ? "" : "s");
     std::size_t next = 0;
-    while (next < todo.size() || !running_.empty()) {
-      while (next < todo.size() && static_cast<int>(running_.size()) < jobs)
+    while ((next < todo.size() && !sweep::stop_requested()) || !running_.empty()) {
+      while (next < todo.size() && static_cast<int>(running_.size()) < jobs &&
+             !sweep::stop_requested())
         if (!start(*todo[next++])) ++not_ok;
       if (running_.empty()) continue;
       const sweep::ChildExit e = sweep::wait_any();
       if (e.pid < 0) break;
       auto it = running_.find(e.pid);
       if (it == running_.end()) continue;
+      sweep::remove_child(e.pid);
       if (!finish(it->second, e)) ++not_ok;
       running_.erase(it);
       report_progress();
     }
+    if (sweep::stop_requested()) {
+      not_ok += static_cast<int>(todo.size() - next);
+      say("stopped by signal {}: {} case{} interrupted (checkpoint written), {} not started; run "
+          "the sweep again to resume",
+          static_cast<int>(sweep::g_stop_signal), interrupted_, interrupted_ == 1 ? "" : "s",
+          todo.size() - next);
+    }
     return not_ok;
   }
+
+  /// Cases stopped by a signal in run(); the next run of the sweep resumes them.
+  int interrupted() const { return interrupted_; }
 
  private:
   struct Job {
     const Case* k;
     clock_type::time_point t0;
     std::unique_ptr<CaseLock> lock;
+    double runtime_before = 0;  ///< [s] earlier attempts' wall time (a resumed case)
   };
 
   /// "k of N cases done, ETA ...": the cases still to run at the mean wall time per case of
   /// this sweep (finished or failed; those done earlier do not count towards the rate).
   void report_progress() {
     ++ended_;
+    if (sweep::stop_requested()) return;  // run() says what was interrupted
     const int done = earlier_ + ended_, left = total_ - done;
     const double el = std::chrono::duration<double>(clock_type::now() - run_t0_).count();
     say("{} of {} cases done{}", done, total_,
@@ -273,18 +170,24 @@ class Runner {
   bool start(const Case& k) {
     auto lock = std::make_unique<CaseLock>(folders_.lock_file(k));
     if (lock->held_elsewhere()) {
-      say("{} is running in another sweep (its lock {} is held): left to it", describe(k),
+      say("{} is running in another sweep (its lock {} is held): left to it", describe(plan_, k),
           folders_.lock_file(k).string());
       return false;
     }
     const CaseState before = case_state(folders_, k);
     const fs::path part = folders_.partial_dir(k), dir = folders_.final_dir(k);
+    // A case stopped by a signal (or killed) with this sweep's settings continues from its
+    // newest checkpoint; anything else starts again from an empty folder.
+    const bool resume = before.resumable;
+    const double runtime_before =
+        resume && std::isfinite(before.runtime_s) ? before.runtime_s : 0.0;
     std::error_code ec;
-    fs::remove_all(part, ec);
+    if (!resume) fs::remove_all(part, ec);
     if (!ec) fs::remove_all(dir, ec);
     if (!ec) fs::create_directories(part, ec);
+    if (!ec) ec = write_status(k, part, "running", -1, "", runtime_before);
     if (ec) {
-      say("{} FAILED: cannot prepare {}: {}", describe(k), part.string(), ec.message());
+      say("{} FAILED: cannot prepare {}: {}", describe(plan_, k), part.string(), ec.message());
       return false;
     }
     std::vector<std::string> argv = {app_,
@@ -292,13 +195,14 @@ class Runner {
                                      plan_.scene,
                                      "--output",
                                      fs::absolute(part).string(),
-                                     "--overwrite",
+                                     resume ? "--resume" : "--overwrite",
                                      "--threads",
                                      std::to_string(threads_)};
     for (const std::string& s : k.sets) argv.insert(argv.end(), {"--set", s});
     const std::string log = (part / "bridge_scour.log").string();
     {
-      std::FILE* f = std::fopen(log.c_str(), "w");  // the command first, then its output
+      // The command first, then its output; a resumed case appends to the earlier attempts'.
+      std::FILE* f = std::fopen(log.c_str(), resume ? "a" : "w");
       if (f) {
         std::string cmd;
         for (const auto& a : argv) cmd += (cmd.empty() ? "" : " ") + a;
@@ -307,21 +211,66 @@ class Runner {
       }
     }
     const pid_t pid = sweep::spawn_logged(argv, log, threads_);
-    const char* why = before.status == "failed" ? " (it failed before: re-running)"
-                      : before.status == "incomplete"
-                          ? " (an earlier run was cut short: re-running)"
-                      : before.status == "stale" ? " (its settings changed: re-running)"
-                                                 : "";
-    say("{} started{}", describe(k), why);
-    running_.emplace(pid, Job{&k, clock_type::now(), std::move(lock)});
+    sweep::add_child(pid);
+    const char* why =
+        resume                          ? (before.status == "interrupted"
+                                               ? " (resuming from its checkpoint: it was interrupted)"
+                                               : " (resuming from its checkpoint: an earlier run was cut short)")
+        : before.status == "failed"     ? " (it failed before: re-running)"
+        : before.status == "incomplete" ? " (an earlier run was cut short: re-running)"
+        : before.status == "interrupted"
+            ? " (it was interrupted before its first checkpoint: re-running)"
+        : before.status == "stale" ? " (its settings changed: re-running)"
+                                   : "";
+    say("{} started{}", describe(plan_, k), why);
+    running_.emplace(pid, Job{&k, clock_type::now(), std::move(lock), runtime_before});
     return true;
+  }
+
+  /// The case's status.json in `dir`: what ran, how it ended, the wall time of all its attempts.
+  std::error_code write_status(const Case& k, const fs::path& dir, const std::string& status,
+                               int code, const std::string& reason, double runtime) {
+    sph::io::JsonObject st;
+    st.set("program", "scour_sweep")
+        .set("version", sph::io::version())
+        .set("git_hash", sph::io::git_hash())
+        .set("case", k.c.index)
+        .set("opening_height_m", k.c.opening_height)
+        .set("sediment_density_kg_per_m3", k.c.sediment_density)
+        .set("status", status)
+        .set("exit_code", code)
+        .set("reason", reason)
+        .set("runtime_s", runtime)
+        .set("threads", threads_)
+        .set("host", sph::io::host_name())
+        .set("config_hash", k.config_hash)
+        .set("log", "bridge_scour.log");
+    try {
+      st.write((dir / "status.json").string());
+    } catch (const std::exception&) {
+      return std::make_error_code(std::errc::io_error);
+    }
+    return {};
   }
 
   /// Records how bridge_scour ended in status.json and moves the folder to its final name.
   bool finish(const Job& job, const sweep::ChildExit& e) {
     const Case& k = *job.k;
-    const double runtime = std::chrono::duration<double>(clock_type::now() - job.t0).count();
+    const double runtime =
+        job.runtime_before + std::chrono::duration<double>(clock_type::now() - job.t0).count();
     const fs::path part = folders_.partial_dir(k), dir = folders_.final_dir(k);
+    // Stopped by a signal (ours, passed on, or the cluster's): it stays in its .partial folder.
+    if (e.code == ec::stopped || (sweep::stop_requested() && e.signal)) {
+      const bool ckpt = sweep::has_checkpoint(part);
+      write_status(k, part, "interrupted", e.code,
+                   e.signal ? fmt::format("killed by signal {}", e.signal) : "stopped by a signal",
+                   runtime);
+      ++interrupted_;
+      say("{} interrupted after {}{}", describe(plan_, k), sph::format_duration(runtime),
+          ckpt ? ": checkpoint written, the next run resumes it"
+               : " before its first checkpoint: the next run starts it again");
+      return false;
+    }
     std::string reason;
     if (e.signal)
       reason = fmt::format("killed by signal {}", e.signal);
@@ -330,39 +279,18 @@ class Runner {
     else if (!fs::exists(part / "summary.json"))
       reason = "bridge_scour wrote no summary.json";
     const bool ok = reason.empty();
-    sph::io::JsonObject st;
-    st.set("program", "scour_sweep")
-        .set("version", sph::io::version())
-        .set("git_hash", sph::io::git_hash())
-        .set("case", k.c.index)
-        .set("opening_height_m", k.c.opening_height)
-        .set("sediment_density_kg_per_m3", k.c.sediment_density)
-        .set("status", ok ? "ok" : "failed")
-        .set("exit_code", e.code)
-        .set("reason", reason)
-        .set("runtime_s", runtime)
-        .set("threads", threads_)
-        .set("host", sph::io::host_name())
-        .set("config_hash", k.config_hash)
-        .set("log", "bridge_scour.log");
-    std::error_code ec;
-    try {
-      st.write((part / "status.json").string());
-      fs::rename(part, dir, ec);
-    } catch (const std::exception& x) {
-      ec = std::make_error_code(std::errc::io_error);
-      reason = x.what();
-    }
+    std::error_code ec = write_status(k, part, ok ? "ok" : "failed", e.code, reason, runtime);
+    if (!ec) fs::rename(part, dir, ec);
     const std::string log = ((ec ? part : dir) / "bridge_scour.log").string();
     if (ec) {
-      say("{} FAILED: cannot record it in {}: {}", describe(k), dir.string(), ec.message());
+      say("{} FAILED: cannot record it in {}: {}", describe(plan_, k), dir.string(), ec.message());
       return false;
     }
     if (ok)
-      say("{} finished in {}", describe(k), sph::format_duration(runtime));
+      say("{} finished in {}", describe(plan_, k), sph::format_duration(runtime));
     else
-      say("{} FAILED ({}) after {}; log: {}", describe(k), reason, sph::format_duration(runtime),
-          log);
+      say("{} FAILED ({}) after {}; log: {}", describe(plan_, k), reason,
+          sph::format_duration(runtime), log);
     return ok;
   }
 
@@ -374,11 +302,13 @@ class Runner {
   clock_type::time_point t0_, run_t0_;
   std::map<pid_t, Job> running_;
   int total_ = 0, earlier_ = 0, ended_ = 0;  ///< cases of run(), done before it, ended in it
+  int interrupted_ = 0;                      ///< cases stopped by a signal in run()
 };
 
 /// Writes OUT/sweep.csv, sweep.json and the plots and prints the table (sweep/merge.cpp).
 int merge(const Plan& plan, const Options& opt) {
-  return sweep::merge({plan.cases, opt.output, opt.config, plan.scene, plan.sets, opt.quiet});
+  return sweep::merge(
+      {plan.cases, plan.sweep.axes, opt.output, opt.config, plan.scene, plan.sets, opt.quiet});
 }
 
 /// bridge_scour next to this executable (build/bin/), or the one given.
@@ -417,19 +347,25 @@ int main(int argc, char** argv) {
       ->envname("SLURM_CPUS_PER_TASK")
       ->check(CLI::Range(1, 1024))
       ->group("Slurm");
-  auto* list = cli.add_flag("--list", opt.list, "print the cases: K hb rho_s folder, one a line");
+  auto* list = cli.add_flag(
+      "--list", opt.list, "print the cases: K hb rho_s [further axes' values] folder, one a line");
+  auto* unfinished = cli.add_flag("--list-unfinished", opt.list_unfinished,
+                                  "print K of each case not finished in --output, comma-separated "
+                                  "(what a job array still has to run)");
   auto* one = cli.add_option("--case", opt.case_index, "run case K alone (job arrays)")
                   ->check(CLI::Range(0, 1 << 30));
   auto* merge_flag =
       cli.add_flag("--merge", opt.merge, "collect the finished cases: sweep.csv, table, plots");
-  list->excludes(one)->excludes(merge_flag);
+  list->excludes(one)->excludes(merge_flag)->excludes(unfinished);
+  unfinished->excludes(one)->excludes(merge_flag);
   one->excludes(merge_flag);
   cli.add_option("--bridge-scour", opt.app,
                  "the bridge_scour executable (default: the one next to scour_sweep)");
   cli.add_flag("--quiet,-q", opt.quiet, "no progress lines or table");
   sph::add_dx_shorthand(cli, opt.dx);
   sph::add_version_flag(cli);
-  cli.footer(sph::exit_code_footer({ec::done, ec::usage, ec::scene, ec::output, ec::run}));
+  cli.footer(
+      sph::exit_code_footer({ec::done, ec::usage, ec::scene, ec::output, ec::run, ec::stopped}));
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -439,7 +375,7 @@ int main(int argc, char** argv) {
 
   Plan plan;
   try {
-    plan = make_plan(opt);
+    plan = sweep::make_plan(opt.config, opt.ensemble, opt.sets);
     if (opt.case_index >= static_cast<int>(plan.cases.size()))
       throw sph::ConfigError("--case", "",
                              fmt::format("case {} does not exist: {} has cases 0 ... {}",
@@ -450,8 +386,22 @@ int main(int argc, char** argv) {
   }
 
   if (opt.list) {
+    for (const Case& k : plan.cases) {
+      fmt::print("{} {} {}", k.c.index, k.c.opening_height, k.c.sediment_density);
+      for (std::size_t q = 0; q < plan.sweep.axes.size(); ++q)
+        fmt::print(" {}", plan.sweep.axes[q].labels[static_cast<std::size_t>(k.c.axis_value[q])]);
+      fmt::print(" {}\n", k.c.folder);
+    }
+    return 0;
+  }
+
+  if (opt.list_unfinished) {
+    const Folders folders{fs::path(opt.output)};
+    std::string ks;
     for (const Case& k : plan.cases)
-      fmt::print("{} {} {} {}\n", k.c.index, k.c.opening_height, k.c.sediment_density, k.c.folder);
+      if (case_state(folders, k).status != "ok")
+        ks += (ks.empty() ? "" : ",") + std::to_string(k.c.index);
+    fmt::print("{}\n", ks);
     return 0;
   }
 
@@ -479,6 +429,7 @@ int main(int argc, char** argv) {
     }
   }
 
+  if (!opt.merge) sweep::install_stop_handler();
   try {
     const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
     if (opt.merge) return merge(plan, opt) == 0 ? 0 : ec::run;
@@ -487,7 +438,8 @@ int main(int argc, char** argv) {
       if (threads <= 0) threads = opt.slurm_cpus;
       if (threads <= 0) threads = omp_get_max_threads();  // OMP_NUM_THREADS, else all cores
       Runner runner(plan, opt, app, threads);
-      return runner.run({opt.case_index}, 1) == 0 ? 0 : ec::run;
+      const int not_ok = runner.run({opt.case_index}, 1);
+      return sweep::stop_requested() ? ec::stopped : not_ok == 0 ? 0 : ec::run;
     }
     // Local mode. The default is one thread per case and as many cases as cores: on this
     // 2-core machine 2 cases x 1 thread beat 1 case x 2 threads (docs/bridge.md, "Sweeps").
@@ -500,15 +452,21 @@ int main(int argc, char** argv) {
                  "scour_sweep: warning: {} cases x {} threads is more than the {} cores: the "
                  "cases will slow each other down\n",
                  jobs, threads, cores);
-    if (!opt.quiet)
-      fmt::print("scour_sweep: {} cases ({} opening heights x {} sediment densities) of {} -> {}\n",
-                 plan.cases.size(), plan.sweep.opening_heights.size(),
-                 plan.sweep.sediment_densities.size(), opt.config, opt.output);
+    if (!opt.quiet) {
+      std::string grid =
+          fmt::format("{} opening heights x {} sediment densities",
+                      plan.sweep.opening_heights.size(), plan.sweep.sediment_densities.size());
+      for (const auto& a : plan.sweep.axes) grid += fmt::format(" x {} {}", a.values.size(), a.key);
+      if (plan.sweep.ensemble > 1) grid += fmt::format(" x {} members", plan.sweep.ensemble);
+      fmt::print("scour_sweep: {} cases ({}) of {} -> {}\n", plan.cases.size(), grid, opt.config,
+                 opt.output);
+    }
     std::vector<int> all;
     for (const Case& k : plan.cases) all.push_back(k.c.index);
     Runner runner(plan, opt, app, threads);
     const int failed = runner.run(all, jobs);
     const int not_ok = merge(plan, opt);
+    if (sweep::stop_requested()) return ec::stopped;
     return failed == 0 && not_ok == 0 ? 0 : ec::run;
   } catch (const std::exception& e) {
     fmt::print(stderr, "scour_sweep: error: {}\n", e.what());

@@ -9,6 +9,10 @@ the deck (x = 0 ... L, the paper's measure) and in the whole window, with each r
   scripts/bridge_sensitivity.py --bin build/bin --inflow RUN/section.csv --dx 0.04 \
       --end 10 --out out/sensitivity_dx4 [--jobs 2] [--rows default,cap_1e4]
 
+--members N runs each row as an ensemble of N (initial positions moved by a seeded offset of
+1e-3 dx, seeds 1 ... N, as scour_sweep --ensemble does; folders ROW_mK) and adds a line of the
+members' mean +- sample standard deviation per row.
+
 --inflow is the section a full run recorded (bridge_scour --record-section -6). Rows whose
 folder holds a summary.json are not run again; a row with a checkpoint resumes (--resume), so a
 stopped study continues where it stopped. --jobs runs that many rows at once on one thread each
@@ -85,11 +89,56 @@ def run_row(args, name, sets):
     return name, f"rc {rc} after {(time.time() - t0) / 60:.1f} min"
 
 
+PERTURBATION = 1e-3  # of dx, as scour_sweep's ensembles
+
+
+def member_rows(rows, members):
+    """Each row as `members` runs differing by the perturbation seed only (one row when 1)."""
+    if members <= 1:
+        return rows
+    return [(f"{name}_m{m}", f"{change}, member {m}",
+             sets + [f"discretisation.perturbation={PERTURBATION}", f"discretisation.perturbation_seed={m}"])
+            for name, change, sets in rows for m in range(1, members + 1)]
+
+
 def cm(v):
     return "" if v is None else f"{100 * v:.2f}"
 
 
-def table(args, rows):
+def mean_std(vals):
+    vals = [v for v in vals if v is not None]
+    if not vals:
+        return None, None
+    mean = sum(vals) / len(vals)
+    var = sum((v - mean) ** 2 for v in vals) / (len(vals) - 1) if len(vals) > 1 else None
+    return mean, (var ** 0.5 if var is not None else None)
+
+
+def ensemble_lines(args, rows, members):
+    """Mean +- std over each row's members, in the table's columns."""
+    lines = []
+    for name, change, _ in rows:
+        runs = [os.path.join(args.out, f"{name}_m{m}", "summary.json") for m in range(1, members + 1)]
+        runs = [json.load(open(r)) for r in runs if os.path.exists(r)]
+        if not runs:
+            continue
+        cells = []
+        for key in KEYS:
+            parts = []
+            for t in REPORT:
+                mean, std = mean_std([s.get(key, {}).get(t) for s in runs])
+                parts.append("-" if mean is None else
+                             f"{100 * mean:.2f} +- {100 * std:.2f}" if std is not None else f"{100 * mean:.2f}")
+            cells.append(" / ".join(parts))
+        wall = sum(s.get("wall_time_s", 0.0) for s in runs) / len(runs)
+        lines.append(f"| {change}: mean +- std of {len(runs)} members | " + " | ".join(cells) +
+                     f" | {wall / 60:.1f} |")
+    return lines
+
+
+def table(args, rows, members=1):
+    base_rows = rows
+    rows = member_rows(rows, members)
     out_csv, lines = [], []
     head = ["row", "change"]
     for where in ("deck", "window"):
@@ -117,6 +166,8 @@ def table(args, rows):
                 s.get("particles_removed", "")]
         out_csv.append(rec)
         lines.append(f"| {change} | " + " | ".join(cells) + f" | {wall / 60:.1f} |")
+    if members > 1:
+        lines += ensemble_lines(args, base_rows, members)
     with open(os.path.join(args.out, "sensitivity.csv"), "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(head)
@@ -137,8 +188,12 @@ def main():
     p.add_argument("--jobs", type=int, default=2, help="rows run at once")
     p.add_argument("--threads", type=int, default=1, help="OpenMP threads per row")
     p.add_argument("--rows", default="", help="comma-separated row names, run in this order (default: all)")
+    p.add_argument("--members", type=int, default=1,
+                   help="ensemble members per row (seeded initial offsets of 1e-3 dx); default 1")
     p.add_argument("--table-only", action="store_true", help="only collect the table")
     args = p.parse_args()
+    if not 1 <= args.members <= 100:
+        sys.exit(f"bridge_sensitivity: --members {args.members}: allowed 1 ... 100")
     if not os.path.exists(args.inflow):
         sys.exit(f"bridge_sensitivity: --inflow {args.inflow}: no such file")
     names = [n for n in args.rows.split(",") if n]
@@ -151,9 +206,10 @@ def main():
     os.makedirs(args.out, exist_ok=True)
     if not args.table_only:
         with ThreadPoolExecutor(max_workers=args.jobs) as pool:
-            for name, status in pool.map(lambda r: run_row(args, r[0], r[2]), rows):
+            for name, status in pool.map(lambda r: run_row(args, r[0], r[2]),
+                                         member_rows(rows, args.members)):
                 print(f"bridge_sensitivity: {name}: {status}", flush=True)
-    table(args, rows)
+    table(args, rows, args.members)
 
 
 if __name__ == "__main__":

@@ -3,6 +3,9 @@
 
   SWEEP/scour_vs_hb.png   max scour depth against the opening height hb, one line per rho_s
   SWEEP/scour_vs_rho.png  max scour depth against the sediment density rho_s, one line per hb
+  SWEEP/scour_vs_NAME.png for each further axis with numeric values ([[axes]] of the sweep file,
+                          listed in sweep.json; NAME the key's last part), one line per value of
+                          the other axes (lines of the hb and rho_s plots also split by them)
 
 The scour under the deck (x = 0 ... L, the paper's measure), one panel per reporting time
 bridge_scour reached: the maximum at that time (solid), its mean over the second before (dashed,
@@ -15,6 +18,7 @@ the members, with their standard deviation as error bars.
 usage: plot_sweep.py SWEEP
 """
 import csv
+import json
 import math
 import os
 import re
@@ -54,7 +58,7 @@ def value(row, col):
     return v
 
 
-def ensemble_rows(sweep):
+def ensemble_rows(sweep, axes):
     """ensemble.csv as rows shaped like sweep.csv's (column = the mean, column_err = the std)."""
     path = os.path.join(sweep, "ensemble.csv")
     if not os.path.exists(path):
@@ -66,7 +70,9 @@ def ensemble_rows(sweep):
         o = {"hb_m": r["hb_m"], "rho_s_kg_per_m3": r["rho_s_kg_per_m3"],
              "status": "ok" if int(r["members_ok"]) > 0 else "failed"}
         for k, v in r.items():
-            if k.endswith("_mean"):
+            if k in axes:
+                o[k] = v
+            elif k.endswith("_mean"):
                 o[k[:-5]] = v
             elif k.endswith("_std"):
                 o[k[:-4] + "_err"] = v
@@ -74,14 +80,29 @@ def ensemble_rows(sweep):
     return out
 
 
-def plot(rows, cols, x_key, x_label, line_key, line_label, line_unit, path):
+def sort_key(v):
+    """Numbers in numeric order, anything else after them by its text."""
+    try:
+        return (0, float(v), "")
+    except ValueError:
+        return (1, 0.0, v)
+
+
+def plot(rows, cols, x_key, x_label, lines_by, path):
+    """lines_by: (column, name, unit) of each axis whose values split the lines."""
     ok = [r for r in rows if r["status"] == "ok"]
     panels = max(1, len(cols))
     fig, axes = plt.subplots(1, panels, figsize=(4.2 * panels, 3.6), squeeze=False, sharey=True)
     if not ok:
         axes[0][0].text(0.5, 0.5, "no finished case", ha="center", va="center",
                         transform=axes[0][0].transAxes)
-    lines = sorted({float(r[line_key]) for r in ok})
+    line_of = lambda r: tuple(r.get(c, "") for c, _, _ in lines_by)  # noqa: E731
+    lines = sorted({line_of(r) for r in ok}, key=lambda t: [sort_key(v) for v in t])
+    # Only the axes that take more than one value among the lines go into the legend.
+    shown = [i for i in range(len(lines_by)) if len({ln[i] for ln in lines}) > 1] or [0]
+    name = lambda ln: ", ".join(  # noqa: E731
+        f"{lines_by[i][1]} = {ln[i]}{(' ' + lines_by[i][2]) if lines_by[i][2] else ''}"
+        for i in shown)
     prefix = "max_scour_depth_"
     for ax, col in zip(axes[0], cols):
         prefix = next(p for p in SERIES if col.startswith(p))
@@ -91,13 +112,13 @@ def plot(rows, cols, x_key, x_label, line_key, line_label, line_unit, path):
             colour = f"C{k % 10}"
             for c, style, suffix in series:
                 pts = sorted((float(r[x_key]), 100 * value(r, c), 100 * value(r, c + "_err"))
-                             for r in ok if float(r[line_key]) == lv)
+                             for r in ok if line_of(r) == lv)
                 pts = [p for p in pts if math.isfinite(p[1])]
                 if pts:
                     err = [p[2] if math.isfinite(p[2]) else 0 for p in pts]
                     ax.errorbar([p[0] for p in pts], [p[1] for p in pts],
                                 yerr=err if any(err) else None, fmt=style, color=colour,
-                                capsize=3, label=f"{line_label} = {lv:g} {line_unit}{suffix}")
+                                capsize=3, label=f"{name(lv)}{suffix}")
         ax.set_title(label(col))
         ax.set_xlabel(x_label)
         ax.grid(alpha=0.3)
@@ -116,14 +137,30 @@ def main():
         sys.exit(__doc__)
     sweep = sys.argv[1]
     rows, cols = read(os.path.join(sweep, "sweep.csv"))
-    ens = ensemble_rows(sweep)
-    if ens is not None:  # one point per (hb, rho_s): the members' mean, their spread as bars
+    axes = []  # the further axes' keys, from sweep.json (absent in earlier versions)
+    try:
+        with open(os.path.join(sweep, "sweep.json")) as f:
+            axes = [a["key"] for a in json.load(f).get("axes", [])]
+    except (OSError, ValueError, KeyError, TypeError):
+        pass
+    ens = ensemble_rows(sweep, axes)
+    if ens is not None:  # one point per (hb, rho_s, axes): the members' mean, spread as bars
         rows = ens
-    plot(rows, cols, "hb_m", "opening height hb [m]", "rho_s_kg_per_m3", "rho_s", "kg/m^3",
-         os.path.join(sweep, "scour_vs_hb.png"))
-    plot(rows, cols, "rho_s_kg_per_m3", "sediment density rho_s [kg/m^3]", "hb_m", "hb", "m",
-         os.path.join(sweep, "scour_vs_rho.png"))
-    print(f"plot_sweep: {sweep}/scour_vs_hb.png, scour_vs_rho.png")
+    further = [(k, k.rsplit(".", 1)[-1], "") for k in axes]
+    hb = ("hb_m", "hb", "m")
+    rho = ("rho_s_kg_per_m3", "rho_s", "kg/m^3")
+    written = ["scour_vs_hb.png", "scour_vs_rho.png"]
+    plot(rows, cols, "hb_m", "opening height hb [m]", [rho] + further,
+         os.path.join(sweep, written[0]))
+    plot(rows, cols, "rho_s_kg_per_m3", "sediment density rho_s [kg/m^3]", [hb] + further,
+         os.path.join(sweep, written[1]))
+    for k, short, _ in further:
+        if not all(sort_key(r.get(k, ""))[0] == 0 for r in rows):
+            continue  # strings (a model choice): the lines of the other plots show them
+        others = [a for a in further if a[0] != k]
+        written.append(f"scour_vs_{short}.png")
+        plot(rows, cols, k, k, [hb, rho] + others, os.path.join(sweep, written[-1]))
+    print(f"plot_sweep: {sweep}/" + ", ".join(written))
 
 
 if __name__ == "__main__":

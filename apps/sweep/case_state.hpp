@@ -36,21 +36,47 @@ struct Folders {
 };
 
 /// What a case folder holds. "ok": finished with this sweep's settings; "failed": bridge_scour
-/// exited non-zero; "stale": finished with other settings; "incomplete": a run was killed (or
-/// runs now); "missing": never started.
+/// exited non-zero; "stale": finished with other settings; "interrupted": stopped by a signal (a
+/// time limit) after writing a checkpoint; "incomplete": a run was killed (or runs now);
+/// "missing": never started. An interrupted or incomplete case with this sweep's settings and a
+/// checkpoint in its .partial folder is `resumable`: the next run continues it (--resume).
 struct CaseState {
   std::string status = "missing";
   int exit_code = -1;
-  double runtime_s = NAN;
+  double runtime_s = NAN;  ///< [s] wall time of every attempt so far
+  bool resumable = false;
   std::unique_ptr<sph::apps::Json> summary;
 };
+
+/// Whether `dir` holds a checkpoint file (checkpoints/checkpoint_*.bin) to resume from.
+inline bool has_checkpoint(const fs::path& dir) {
+  std::error_code ec;
+  for (fs::directory_iterator it(dir / "checkpoints", ec), end; !ec && it != end; it.increment(ec))
+    if (it->path().extension() == ".bin") return true;
+  return false;
+}
+
+/// The state of a case that has only its .partial folder: its status.json (written when it
+/// starts and when it is interrupted) says whose settings it runs and how long it ran.
+inline void partial_state(const fs::path& part, const std::string& config_hash, CaseState& s) {
+  using sph::apps::member;
+  s.status = "incomplete";
+  const auto st = sph::apps::read_json_file((part / "status.json").string());
+  if (!st || sph::apps::string_or_empty(member(st.get(), "config_hash")) != config_hash) return;
+  if (sph::apps::string_or_empty(member(st.get(), "status")) == "interrupted")
+    s.status = "interrupted";
+  const double code = sph::apps::number_or_nan(member(st.get(), "exit_code"));
+  if (std::isfinite(code)) s.exit_code = static_cast<int>(code);
+  s.runtime_s = sph::apps::number_or_nan(member(st.get(), "runtime_s"));
+  s.resumable = has_checkpoint(part);
+}
 
 inline CaseState case_state(const Folders& f, const Case& k) {
   CaseState s;
   const fs::path dir = f.final_dir(k);
   std::error_code ec;
   if (!fs::exists(dir, ec)) {
-    if (fs::exists(f.partial_dir(k), ec)) s.status = "incomplete";
+    if (fs::exists(f.partial_dir(k), ec)) partial_state(f.partial_dir(k), k.config_hash, s);
     return s;
   }
   using sph::apps::member;

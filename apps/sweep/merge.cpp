@@ -45,6 +45,32 @@ constexpr const char* kUnderDeckKeys[] = {
 
 std::string cell(double v) { return std::isfinite(v) ? fmt::format("{:.6g}", v) : ""; }
 
+/// A CSV field: quoted if it holds a comma or a quote.
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char ch : s) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+  return q + "\"";
+}
+
+/// The label of case `k`'s value on further axis `q`.
+const std::string& axis_label(const MergeInput& in, const Case& k, std::size_t q) {
+  return in.axes[q].labels[static_cast<std::size_t>(k.c.axis_value[q])];
+}
+
+/// ",LABEL" for each further axis: the columns after the others in sweep.csv and ensemble.csv.
+std::string axis_cells(const MergeInput& in, const Case& k) {
+  std::string s;
+  for (std::size_t q = 0; q < in.axes.size(); ++q) s += "," + csv_field(axis_label(in, k, q));
+  return s;
+}
+
+std::string axis_header(const MergeInput& in) {
+  std::string s;
+  for (const auto& a : in.axes) s += "," + csv_field(a.key);
+  return s;
+}
+
 /// ensemble.csv: per (hb, rho_s), the members' mean and sample standard deviation of each scour
 /// measure at each reporting time and of the deck's drag peak (finished members only), and the
 /// table of the under-deck figures. Nothing if the sweep has no ensemble.
@@ -72,22 +98,23 @@ void write_ensemble(const MergeInput& in, const std::vector<CaseState>& states,
   measures.push_back({"deck_drag_peak_N_per_m", "deck_drag_peak_N_per_m", ""});
   std::string csv = "hb_m,rho_s_kg_per_m3,members,members_ok";
   for (const auto& m : measures) csv += fmt::format(",{}_mean,{}_std", m.column, m.column);
-  csv += "\n";
-  std::vector<std::string> head = {"hb [m]", "rho_s [kg/m^3]", "members ok"};
+  csv += axis_header(in) + "\n";
+  std::vector<std::string> head = {"hb [m]", "rho_s [kg/m^3]"};
+  for (const auto& a : in.axes) head.push_back(a.key);
+  head.push_back("members ok");
   for (const auto& t : times) head.push_back(fmt::format("t = {} s: 1 s mean [cm]", t));
   std::vector<std::vector<std::string>> table;
   for (std::size_t i = 0; i < in.cases.size();) {
-    std::size_t e = i;  // the group: consecutive members of one (hb, rho_s)
-    while (e < in.cases.size() && in.cases[e].c.opening_height == in.cases[i].c.opening_height &&
-           in.cases[e].c.sediment_density == in.cases[i].c.sediment_density)
-      ++e;
+    std::size_t e = i;  // the group: consecutive members of one (hb, rho_s, further axes)
+    while (e < in.cases.size() && in.cases[e].c.same_point(in.cases[i].c)) ++e;
     int ok = 0;
     for (std::size_t k = i; k < e; ++k) ok += states[k].status == "ok";
     csv += fmt::format("{},{},{},{}", in.cases[i].c.opening_height, in.cases[i].c.sediment_density,
                        e - i, ok);
     std::vector<std::string> row = {fmt::format("{:.3g}", in.cases[i].c.opening_height),
-                                    fmt::format("{}", in.cases[i].c.sediment_density),
-                                    fmt::format("{} of {}", ok, e - i)};
+                                    fmt::format("{}", in.cases[i].c.sediment_density)};
+    for (std::size_t q = 0; q < in.axes.size(); ++q) row.push_back(axis_label(in, in.cases[i], q));
+    row.push_back(fmt::format("{} of {}", ok, e - i));
     for (const auto& m : measures) {
       std::vector<double> v;
       for (std::size_t k = i; k < e; ++k) {
@@ -112,7 +139,7 @@ void write_ensemble(const MergeInput& in, const std::vector<CaseState>& states,
                                                         std::isfinite(sd) ? 100 * sd : 0.0)
                                           : "-");
     }
-    csv += "\n";
+    csv += axis_cells(in, in.cases[i]) + "\n";
     table.push_back(std::move(row));
     i = e;
   }
@@ -143,7 +170,8 @@ int merge(const MergeInput& in) {
   // point of the 1 s time-averaged bed; then the window's time-averaged bed.
   for (const char* name : kUnderDeck)
     for (const auto& t : times) csv += fmt::format(",{}_t{}s_m", name, t);
-  csv += ",ensemble_member\n";  // m of an ensemble's member, else empty
+  csv += ",ensemble_member";      // m of an ensemble's member, else empty
+  csv += axis_header(in) + "\n";  // the further axes' values, by their scene keys
   int not_ok = 0;
   std::vector<std::vector<std::string>> table;
   for (std::size_t i = 0; i < in.cases.size(); ++i) {
@@ -158,6 +186,7 @@ int merge(const MergeInput& in) {
     std::vector<std::string> row = {fmt::format("{}", k.c.index),
                                     fmt::format("{:.3g}", k.c.opening_height),
                                     fmt::format("{}", k.c.sediment_density)};
+    for (std::size_t q = 0; q < in.axes.size(); ++q) row.push_back(axis_label(in, k, q));
     for (const auto& t : times) {
       const double v = number_or_nan(member(at, t)), d = number_or_nan(member(deck, t));
       csv += "," + cell(v);
@@ -170,7 +199,7 @@ int merge(const MergeInput& in) {
     for (const auto& t : times) csv += "," + cell(number_or_nan(member(mean, t)));
     for (const char* key : kUnderDeckKeys)
       for (const auto& t : times) csv += "," + cell(number_or_nan(member(member(sum, key), t)));
-    csv += k.c.member >= 0 ? fmt::format(",{}\n", k.c.member) : ",\n";
+    csv += (k.c.member >= 0 ? fmt::format(",{}", k.c.member) : ",") + axis_cells(in, k) + "\n";
     row.push_back(std::isfinite(fin) ? fmt::format("{:.2f}", 100 * fin) : "-");
     row.push_back(std::isfinite(s.runtime_s) ? sph::format_duration(s.runtime_s) : "-");
     row.push_back(s.status == "failed" ? fmt::format("failed (exit {}), log {}", s.exit_code,
@@ -190,9 +219,13 @@ int merge(const MergeInput& in) {
       .set("cases", static_cast<int>(in.cases.size()))
       .set("cases_ok", static_cast<int>(in.cases.size()) - not_ok);
   sph::apps::set_json(sj, "set", in.sets);
+  sph::apps::Json axes = sph::apps::Json::array();
+  for (const auto& a : in.axes) axes.push_back({{"key", a.key}, {"values", a.labels}});
+  sph::apps::set_json(sj, "axes", axes);
   sj.write((f.out / "sweep.json").string());
 
   std::vector<std::string> head = {"case", "hb [m]", "rho_s [kg/m^3]"};
+  for (const auto& a : in.axes) head.push_back(a.key);
   for (const auto& t : times) head.push_back(fmt::format("t = {} s [cm]", t));
   head.insert(head.end(), {"final, window [cm]", "runtime", "status"});
   if (!in.quiet) {

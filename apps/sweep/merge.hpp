@@ -10,10 +10,11 @@ namespace sweep {
 
 struct MergeInput {
   const std::vector<Case>& cases;
-  std::string output;             ///< the sweep's folder
-  std::string sweep_file;         ///< for sweep.json
-  std::string scene;              ///< the base scene, for sweep.json
-  std::vector<std::string> sets;  ///< every case's overrides, for sweep.json
+  const std::vector<sph::SweepAxis>& axes;  ///< the further axes (columns after the others)
+  std::string output;                       ///< the sweep's folder
+  std::string sweep_file;                   ///< for sweep.json
+  std::string scene;                        ///< the base scene, for sweep.json
+  std::vector<std::string> sets;            ///< every case's overrides, for sweep.json
   bool quiet = false;
 };
 

@@ -1,14 +1,16 @@
 // Sweep-file parser: TOML (toml++) -> validated SweepConfig (apps/sweep/sweep_config.hpp).
-// The format is seven top-level keys; docs/bridge.md ("Sweeps") documents them.
+// The format is eight top-level keys; docs/bridge.md ("Sweeps") documents them.
 #include "sweep_config.hpp"
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <optional>
+#include <stdexcept>
 
 #include "config_text.hpp"
 
@@ -18,8 +20,8 @@ namespace {
 namespace fs = std::filesystem;
 
 /// The keys of a sweep file, in the order docs/bridge.md lists them.
-constexpr std::string_view kKeys[] = {"title", "scene",    "opening_heights", "sediment_densities",
-                                      "set",   "ensemble", "perturbation"};
+constexpr std::string_view kKeys[] = {"title", "scene", "opening_heights", "sediment_densities",
+                                      "axes",  "set",   "ensemble",        "perturbation"};
 
 /// The keys of the scene the sweep sets itself; a `set` entry may not change them.
 constexpr std::string_view kAxisKeys[] = {"bridge.opening_height",
@@ -42,6 +44,8 @@ std::string toml_float(Real v) {
   if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
   return s;
 }
+
+std::string toml_string(const std::string& s);
 
 class Reader {
  public:
@@ -75,14 +79,15 @@ class Reader {
     fail(n, std::string(key), fmt::format("wrong type: expected a string, got {}", describe(*n)));
   }
 
-  /// A required, non-empty array of distinct finite numbers, each > 0 (and <= hi if hi > 0).
+  /// An optional (empty if absent), non-empty array of distinct finite numbers, each > 0 (and
+  /// <= hi if hi > 0).
   std::vector<Real> numbers(std::string_view key, std::string_view unit, Real hi) {
     const std::string k(key);
     const std::string range = hi > 0 ? fmt::format("> 0 {} and <= {} {}", unit, num(hi), unit)
                                      : fmt::format("> 0 {}", unit);
     const std::string what = fmt::format("a non-empty array of distinct numbers, each {}", range);
     const toml::node* n = root_.get(key);
-    if (!n) fail(nullptr, k, fmt::format("required key '{}' is missing; expected {}", k, what));
+    if (!n) return {};
     const toml::array* a = n->as_array();
     if (!a) fail(n, k, fmt::format("wrong type: expected {}, got {}", what, describe(*n)));
     if (a->empty()) fail(n, k, fmt::format("empty list; expected {}", what));
@@ -170,35 +175,174 @@ class Reader {
     return out;
   }
 
+  /// The optional further axes: [[axes]] tables, each a scene key and its values.
+  std::vector<SweepAxis> axes() {
+    const std::string what =
+        "an array of tables, each [[axes]] with key = \"a.scene.key\" and values = [...]";
+    const toml::node* n = root_.get("axes");
+    if (!n) return {};
+    const toml::array* a = n->as_array();
+    if (!a || !a->is_array_of_tables())
+      fail(n, "axes", fmt::format("wrong type: expected {}, got {}", what, describe(*n)));
+    std::vector<SweepAxis> out;
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      const toml::table& t = *a->get(i)->as_table();
+      const std::string ak = fmt::format("axes[{}]", i);
+      for (auto&& [k, v] : t)
+        if (k.str() != "key" && k.str() != "values")
+          fail(&v, ak + "." + std::string(k.str()),
+               "unknown key; an axis has the keys 'key' (the scene key) and 'values'");
+      SweepAxis axis;
+      axis.key = axis_key(t, ak, out);
+      axis.name = axis.key.substr(axis.key.rfind('.') + 1);
+      axis_values(t, ak, axis);
+      out.push_back(std::move(axis));
+    }
+    return out;
+  }
+
+  /// An axis's scene key: a dotted path that no other axis, and not the sweep itself, sets.
+  std::string axis_key(const toml::table& t, const std::string& ak,
+                       const std::vector<SweepAxis>& earlier) {
+    const toml::node* n = t.get("key");
+    const std::string where = ak + ".key";
+    if (!n) fail(t.get("values"), where, "required key 'key' is missing; expected a scene key");
+    const auto* s = n->as_string();
+    if (!s)
+      fail(n, where,
+           fmt::format("wrong type: expected a scene key such as "
+                       "\"phases.sand.friction_angle\", got {}",
+                       describe(*n)));
+    const std::string key = s->get();
+    const bool path = !key.empty() && key.front() != '.' && key.back() != '.' &&
+                      key.find("..") == std::string::npos &&
+                      key.find_first_not_of(
+                          "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                          "0123456789_.") == std::string::npos;
+    if (!path)
+      fail(n, where,
+           fmt::format("\"{}\" is not a scene key; expected a dotted path such as "
+                       "\"phases.sand.friction_angle\" (docs/config.md lists them)",
+                       key));
+    if (key == "bridge.opening_height")
+      fail(n, where, "the opening height is the sweep's own axis: list it in 'opening_heights'");
+    if (key.rfind("discretisation.perturbation", 0) == 0)
+      fail(n, where, "the perturbation is the ensemble's: use 'ensemble' and 'perturbation'");
+    for (std::size_t j = 0; j < earlier.size(); ++j)
+      if (earlier[j].key == key)
+        fail(n, where, fmt::format("\"{}\" repeats axes[{}]: each axis a different key", key, j));
+    return key;
+  }
+
+  /// An axis's values: a non-empty array of distinct numbers, strings or booleans, one kind.
+  void axis_values(const toml::table& t, const std::string& ak, SweepAxis& axis) {
+    const std::string where = ak + ".values";
+    const std::string what = "a non-empty array of distinct numbers, strings or booleans";
+    const toml::node* n = t.get("values");
+    if (!n)
+      fail(t.get("key"), where, fmt::format("required key 'values' is missing; expected {}", what));
+    const toml::array* a = n->as_array();
+    if (!a) fail(n, where, fmt::format("wrong type: expected {}, got {}", what, describe(*n)));
+    if (a->empty()) fail(n, where, fmt::format("empty list; expected {}", what));
+    auto kind = [](const toml::node& e) {
+      return e.is_number() ? 0 : e.is_string() ? 1 : e.is_boolean() ? 2 : -1;
+    };
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      const toml::node& e = *a->get(i);
+      const std::string ek = fmt::format("{}[{}]", where, i);
+      if (kind(e) < 0)
+        fail(&e, ek,
+             fmt::format("wrong type: expected a number, a string or a boolean, got {}",
+                         describe(e)));
+      if (kind(e) != kind(*a->get(0)))
+        fail(&e, ek,
+             fmt::format("{}, where {}[0] is {}: the values of an axis are of one kind",
+                         describe(e), where, describe(*a->get(0))));
+      std::string value, label;
+      if (const auto* f = e.as_floating_point()) {
+        if (!std::isfinite(f->get()))
+          fail(&e, ek, fmt::format("{} is not a finite number", num(f->get())));
+        value = toml_float(f->get());
+        label = num(f->get());
+      } else if (const auto* d = e.as_integer()) {
+        value = label = fmt::format("{}", d->get());
+      } else if (const auto* b = e.as_boolean()) {
+        value = label = b->get() ? "true" : "false";
+      } else {
+        label = e.as_string()->get();
+        value = toml_string(label);
+      }
+      for (std::size_t j = 0; j < axis.labels.size(); ++j)
+        if (axis.labels[j] == label)
+          fail(&e, ek,
+               fmt::format("{} repeats {}[{}]: each value must be distinct", label, where, j));
+      axis.values.push_back(value);
+      axis.labels.push_back(label);
+    }
+  }
+
   const toml::table& root_;
   std::string source_;
 };
 
+/// A string as a TOML basic string.
+std::string toml_string(const std::string& s) {
+  std::string out = "\"";
+  for (char ch : s) {
+    if (ch == '"' || ch == '\\') out += '\\';
+    out += ch;
+  }
+  return out + "\"";
+}
+
+/// A value as a folder name's part: letters, digits and . + - kept, anything else '_'.
+std::string folder_part(const std::string& s) {
+  std::string out = s;
+  for (char& ch : out)
+    if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '.' && ch != '+' && ch != '-')
+      ch = '_';
+  return out;
+}
+
 }  // namespace
 
 std::vector<SweepCase> SweepConfig::cases() const {
+  if (opening_heights.empty() || sediment_densities.empty())
+    throw std::logic_error("SweepConfig::cases: opening_heights and sediment_densities unset");
+  std::size_t points = 1;  // combinations of the further axes' values
+  for (const SweepAxis& a : axes) points *= a.values.size();
   std::vector<SweepCase> out;
   for (Real rho : sediment_densities)
-    for (Real hb : opening_heights) {
-      SweepCase c;
-      c.opening_height = hb;
-      c.sediment_density = rho;
-      for (int m = 0; m < ensemble; ++m) {
-        c.index = static_cast<int>(out.size());
-        c.member = ensemble > 1 ? m : -1;
-        c.folder = fmt::format("case_{}_hb{}_rho{}", c.index, num(hb), num(rho));
-        if (ensemble > 1) c.folder += fmt::format("_m{}", m);
-        out.push_back(c);
+    for (Real hb : opening_heights)
+      for (std::size_t p = 0; p < points; ++p) {
+        SweepCase c;
+        c.opening_height = hb;
+        c.sediment_density = rho;
+        c.axis_value.assign(axes.size(), 0);
+        for (std::size_t q = axes.size(), rest = p; q-- > 0; rest /= axes[q].values.size())
+          c.axis_value[q] = static_cast<int>(rest % axes[q].values.size());
+        for (int m = 0; m < ensemble; ++m) {
+          c.index = static_cast<int>(out.size());
+          c.member = ensemble > 1 ? m : -1;
+          c.folder = fmt::format("case_{}_hb{}_rho{}", c.index, num(hb), num(rho));
+          for (std::size_t q = 0; q < axes.size(); ++q)
+            c.folder += "_" + axes[q].name +
+                        folder_part(axes[q].labels[static_cast<std::size_t>(c.axis_value[q])]);
+          if (ensemble > 1) c.folder += fmt::format("_m{}", m);
+          out.push_back(c);
+        }
       }
-    }
   return out;
 }
 
 std::vector<std::string> sweep_case_overrides(const SweepCase& c, const std::string& sediment_phase,
-                                              Real perturbation) {
+                                              Real perturbation,
+                                              const std::vector<SweepAxis>& axes) {
   std::vector<std::string> out = {
       "bridge.opening_height=" + toml_float(c.opening_height),
       "phases." + sediment_phase + ".rho0=" + toml_float(c.sediment_density)};
+  for (std::size_t q = 0; q < axes.size() && q < c.axis_value.size(); ++q)
+    out.push_back(axes[q].key + "=" + axes[q].values[static_cast<std::size_t>(c.axis_value[q])]);
   if (c.member >= 0) {
     out.push_back("discretisation.perturbation=" + toml_float(perturbation));
     out.push_back(fmt::format("discretisation.perturbation_seed={}", c.member + 1));
@@ -222,7 +366,18 @@ SweepConfig parse_sweep_config(std::string_view text, const std::string& source)
     cfg.scene = (fs::path(source).parent_path() / cfg.scene).lexically_normal().string();
   cfg.opening_heights = r.numbers("opening_heights", "m", 0);
   cfg.sediment_densities = r.numbers("sediment_densities", "kg/m^3", 1e5);
+  cfg.axes = r.axes();
   cfg.sets = r.sets("set");
+  for (std::size_t i = 0; i < cfg.sets.size(); ++i)
+    for (std::size_t q = 0; q < cfg.axes.size(); ++q) {
+      std::string path = cfg.sets[i].substr(0, cfg.sets[i].find('='));
+      path.erase(0, path.find_first_not_of(" \t"));
+      path.erase(path.find_last_not_of(" \t") + 1);
+      if (path == cfg.axes[q].key)
+        r.fail(root.get("set"), fmt::format("set[{}]", i),
+               fmt::format("\"{}\" sets the key of axes[{}]; list its values there instead",
+                           cfg.sets[i], q));
+    }
   cfg.ensemble = r.integer("ensemble", 1, 1, 1000);
   cfg.perturbation = r.number("perturbation", cfg.perturbation, 0, 0.1, "dx");
   return cfg;

@@ -23,19 +23,19 @@ add_test(NAME "cli: bridge_scour writes every output, exact mass, no particle lo
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_bridge_scour.sh $<TARGET_FILE:bridge_scour> ${CMAKE_CURRENT_BINARY_DIR}/bridge_scour)
 set_tests_properties("cli: bridge_scour writes every output, exact mass, no particle lost"
   PROPERTIES LABELS cli ENVIRONMENT OMP_NUM_THREADS=1)
-add_test(NAME "cli: scour_sweep local mode: sweep.csv, plots, reruns skip finished cases, failures reported"
+add_test(NAME "cli: scour_sweep local mode: sweep.csv, plots, reruns skip finished cases, failures reported, a signal interrupts and the rerun resumes exactly"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_scour_sweep.sh $<TARGET_FILE:scour_sweep> ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scour_sweep)
-set_tests_properties("cli: scour_sweep local mode: sweep.csv, plots, reruns skip finished cases, failures reported"
+set_tests_properties("cli: scour_sweep local mode: sweep.csv, plots, reruns skip finished cases, failures reported, a signal interrupts and the rerun resumes exactly"
   PROPERTIES LABELS cli ENVIRONMENT OMP_NUM_THREADS=1 TIMEOUT 300)
 add_test(NAME "cli: scour_sweep --ensemble 2: members by seed, ensemble.csv mean and standard deviation"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_scour_sweep_ensemble.sh $<TARGET_FILE:scour_sweep> ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scour_sweep_ensemble)
 set_tests_properties("cli: scour_sweep --ensemble 2: members by seed, ensemble.csv mean and standard deviation"
   PROPERTIES LABELS cli ENVIRONMENT OMP_NUM_THREADS=1 TIMEOUT 300)
 # Needs root and slurm-wlm + munge (scripts/install_deps.sh): it starts a private one-node cluster.
-add_test(NAME "cli: scour_sweep under Slurm: job array, dependent merge, sweep.csv"
+add_test(NAME "cli: scour_sweep under Slurm: job array, dependent merge; a time limit resumes, merged sweep.csv equals the uninterrupted"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_scour_sweep_slurm.sh $<TARGET_FILE:scour_sweep> ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scour_sweep_slurm)
-set_tests_properties("cli: scour_sweep under Slurm: job array, dependent merge, sweep.csv"
-  PROPERTIES LABELS cli ENVIRONMENT OMP_NUM_THREADS=1 TIMEOUT 300)
+set_tests_properties("cli: scour_sweep under Slurm: job array, dependent merge; a time limit resumes, merged sweep.csv equals the uninterrupted"
+  PROPERTIES LABELS cli ENVIRONMENT OMP_NUM_THREADS=1 TIMEOUT 600)
 # convergence: a 3-level dam-break ladder with the knobs (about 5 s on one thread) and bad input.
 add_test(NAME "cli: convergence: 3-level ladder, observed order, knobs, plot; bad --dp"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_convergence.sh $<TARGET_FILE:convergence> ${CMAKE_CURRENT_BINARY_DIR}/convergence)

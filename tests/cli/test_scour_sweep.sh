@@ -4,7 +4,8 @@
 # cases are skipped, the cut-short one is run from scratch; a failing case (a fake bridge_scour
 # that fails on one case) is reported with its exit code and log while the others finish; the
 # report-time columns and changed settings (a fake bridge_scour that writes a summary); bad input
-# exits 2 and writes nothing. The one test that runs two simulations at once (--jobs 2).
+# exits 2 and writes nothing; a sweep stopped by SIGUSR1 exits 5 and its rerun resumes both cases
+# to the straight sweep's outputs. The one test that runs two simulations at once (--jobs 2).
 set -eu
 app=$1; src=$2; work=$3
 rm -rf "$work"; mkdir -p "$work"
@@ -128,7 +129,10 @@ expect_rc 4 "$work/run3.log" "$app" --config "$work/sweep.toml" --output "$out" 
   --threads-per-case 1 --bridge-scour "$work/failing_bridge_scour"
 cat "$work/run3.log"
 [ "$(grep -c "finished earlier: skipped" "$work/run3.log")" -eq 3 ] || fail "not 3 skipped"
-grep -q "case 3 .* started (an earlier run was cut short: re-running)" "$work/run3.log" || fail "no re-run of case 3"
+# The kill (SIGTERM) reached case 3 as it started: it checkpointed (resumed now) or, still
+# starting, died before its first checkpoint (run again from scratch).
+grep -Eq "case 3 .* started \((resuming from its checkpoint: it was interrupted|it was interrupted before its first checkpoint: re-running)\)" \
+  "$work/run3.log" || fail "no re-run of case 3"
 log3=$out/case_3_hb0.5_rho2000/bridge_scour.log
 grep -qF "case 3 (hb = 0.5 m, rho_s = 2000 kg/m^3) FAILED (bridge_scour exited with code 4) after" "$work/run3.log" || fail "failure not reported"
 grep -qF "log: $log3" "$work/run3.log" || fail "log path not reported"
@@ -171,4 +175,43 @@ sed -n 2p "$work/fake/sweep.csv" | grep -q "^0,0.3,1800,0.01,,0.03,0.04,[0-9.e-]
 # --merge with the old settings: every case is stale, the merge says so and exits 4.
 expect_rc 4 "$work/merge2.log" "$app" --config "$work/sweep.toml" --output "$work/fake" --merge
 [ "$(grep -c " stale$" "$work/merge2.log")" -eq 4 ] || fail "$(cat "$work/merge2.log")"
+
+# Stopped by a signal: SIGUSR1 (what Slurm's --signal=B:USR1 sends) once both cases are past
+# their start; each case checkpoints, the sweep exits 5 with the cases "interrupted"; the rerun
+# resumes them and ends with the outputs of an uninterrupted sweep, byte for byte.
+sed 's/time.end=0.1/time.end=2.0/' "$work/sweep.toml" > "$work/long.toml"
+printf 'opening_heights = [0.3]\n' >> "$work/long.toml"
+sed -i '/^opening_heights = \[0.3, 0.5\]/d; s/^sediment_densities = .*/sediment_densities = [1800, 2000]/' "$work/long.toml"
+"$app" --config "$work/long.toml" --output "$work/straight" -q || fail "the straight long sweep failed"
+"$app" --config "$work/long.toml" --output "$work/stopped" > "$work/stop1.log" 2>&1 &
+pid=$!
+for _ in $(seq 600); do
+  n0=$(cat "$work"/stopped/case_0_*.partial/timeseries.csv 2> /dev/null | wc -l)
+  n1=$(cat "$work"/stopped/case_1_*.partial/timeseries.csv 2> /dev/null | wc -l)
+  [ "$n0" -gt 20 ] && [ "$n1" -gt 20 ] && break
+  sleep 0.05
+done
+kill -USR1 "$pid"
+rc=0; wait "$pid" || rc=$?
+cat "$work/stop1.log"
+[ "$rc" -eq 5 ] || fail "the stopped sweep exited $rc, expected 5"
+[ "$(grep -c "interrupted after .*: checkpoint written, the next run resumes it" "$work/stop1.log")" -eq 2 ] ||
+  fail "not both cases interrupted with a checkpoint (or one finished before the signal)"
+[ "$(grep -c ",interrupted," "$work/stopped/sweep.csv")" -eq 2 ] || fail "sweep.csv does not say interrupted"
+grep -q '"status": "interrupted"' "$work"/stopped/case_0_*.partial/status.json || fail "partial status.json"
+"$app" --config "$work/long.toml" --output "$work/stopped" > "$work/stop2.log" 2>&1 || fail "the resumed sweep failed"
+[ "$(grep -c "started (resuming from its checkpoint: it was interrupted)" "$work/stop2.log")" -eq 2 ] ||
+  fail "the rerun did not resume both cases: $(cat "$work/stop2.log")"
+/usr/bin/python3 - "$work/straight" "$work/stopped" <<'PY' || fail "the resumed sweep differs from the straight one"
+import csv, filecmp, os, sys
+a, b = sys.argv[1:]
+rows = lambda d: [{k: v for k, v in r.items() if k != "runtime_s"}
+                  for r in csv.DictReader(open(os.path.join(d, "sweep.csv")))]
+assert rows(a) == rows(b), (rows(a), rows(b))
+for r in rows(b):
+    for f in os.listdir(os.path.join(a, r["folder"])):
+        if f.endswith(".csv"):
+            assert filecmp.cmp(os.path.join(a, r["folder"], f), os.path.join(b, r["folder"], f),
+                               shallow=False), f"{r['folder']}/{f}"
+PY
 echo "scour_sweep local mode: ok"

@@ -1,10 +1,18 @@
 #!/usr/bin/env bash
 # scour_sweep under Slurm: a private one-node cluster (munged with a fresh key, slurmctld and
-# slurmd from a slurm.conf in a temporary folder, free ports), the 2 x 2 sweep of
-# test_scour_sweep.sh submitted as a job array with scripts/scour_sweep.slurm (one task at a time:
-# --array=0-3%1), the merge as a dependent job, then sweep.csv checked. Every daemon this test
-# starts is stopped by its pid whatever happens. If Slurm cannot be started, the test fails and
-# says why. Needs root and the Debian packages slurm-wlm and munge (scripts/install_deps.sh).
+# slurmd from a slurm.conf in a temporary folder, free ports), then
+#  1. the 2 x 2 sweep of test_scour_sweep.sh submitted by hand as a job array with
+#     scripts/scour_sweep.slurm (one task at a time: --array=0-3%1), the merge as a dependent job,
+#     sweep.csv checked;
+#  2. the time limit: a sweep over a further axis (the friction angle, 2 cases of about 40 s)
+#     submitted with scripts/scour_sweep_submit.sh under a 1-minute limit with the warning signal
+#     (--signal=B:USR1@25: Slurm signals the task 5-35 s after it starts), submitted again until
+#     the merge succeeds; every case must have been interrupted and resumed, and the merged
+#     sweep.csv (apart from runtime_s) and every case's CSV outputs must equal an uninterrupted
+#     local run of the same sweep, byte for byte.
+# Every daemon this test starts is stopped by its pid whatever happens. If Slurm cannot be
+# started, the test fails and says why. Needs root and the Debian packages slurm-wlm and munge
+# (scripts/install_deps.sh).
 set -eu
 app=$1; src=$2; work=$3
 fail() { echo "FAIL: $*"; exit 1; }
@@ -61,6 +69,8 @@ import socket
 s = [socket.socket() for _ in range(2)]
 for x in s: x.bind(("127.0.0.1", 0))
 print(*[x.getsockname()[1] for x in s])')
+# The node's memory as Slurm may use it (90% of the machine's): the script asks for --mem.
+mem_mb=$(awk '/MemTotal/ {print int($2 / 1024 * 0.9)}' /proc/meminfo)
 cat > "$tmp/slurm.conf" <<EOF
 ClusterName=scoursweeptest
 SlurmctldHost=localhost
@@ -88,7 +98,7 @@ JobAcctGatherType=jobacct_gather/none
 AccountingStorageType=accounting_storage/none
 JobCompType=jobcomp/none
 ReturnToService=2
-NodeName=localhost NodeAddr=127.0.0.1 CPUs=2 State=UNKNOWN
+NodeName=localhost NodeAddr=127.0.0.1 CPUs=2 RealMemory=$mem_mb State=UNKNOWN
 PartitionName=debug Nodes=localhost Default=YES MaxTime=INFINITE State=UP
 EOF
 export SLURM_CONF=$tmp/slurm.conf
@@ -121,27 +131,32 @@ n=$("$app" "${args[@]}" --list | wc -l)
 [ "$n" -eq 4 ] || fail "--list gave $n cases"
 export SCOUR_SWEEP=$app
 SECONDS=0
-jid=$(sbatch --parsable --chdir="$work" --array=0-$((n - 1))%1 "$src/scripts/scour_sweep.slurm" \
+jid=$(sbatch --parsable --chdir="$work" --array=0-$((n - 1))%1 --mem=1G "$src/scripts/scour_sweep.slurm" \
   "${args[@]}") || fail "sbatch of the array failed"
 jobs_submitted+=("$jid")
 mid=$(sbatch --parsable --chdir="$work" --dependency=afterany:"$jid" \
-  "$src/scripts/scour_sweep.slurm" "${args[@]}") || fail "sbatch of the merge failed"
+  --mem=1G --output="$work/scour_sweep-merge-%j.out" "$src/scripts/scour_sweep.slurm" "${args[@]}") ||
+  fail "sbatch of the merge failed"
 jobs_submitted+=("$mid")
 echo "slurm: array job $jid, merge job $mid"
 job_state() { scontrol show job -o "$1" 2> /dev/null | grep -o 'JobState=[A-Z_]*' | head -1 | cut -d= -f2; }
-st=""
-for _ in $(seq 900); do
-  st=$(job_state "$mid")
-  case "$st" in COMPLETED | FAILED | CANCELLED | TIMEOUT | NODE_FAIL | OUT_OF_MEMORY) break ;; esac
-  sleep 0.2
-done
+# wait_job JOB TRIES: polls every 0.2 s until the job has ended; its final state in $st.
+wait_job() {
+  st=""
+  for _ in $(seq "$2"); do
+    st=$(job_state "$1")
+    case "$st" in COMPLETED | FAILED | CANCELLED | TIMEOUT | NODE_FAIL | OUT_OF_MEMORY) return ;; esac
+    sleep 0.2
+  done
+}
+wait_job "$mid" 900
 echo "slurm: merge job $st after $SECONDS s"
-for f in "$work"/slurm-*.out; do echo "== $f"; cat "$f"; done
+for f in "$work"/scour_sweep-*.out; do echo "== $f"; cat "$f"; done
 [ "$st" = COMPLETED ] || { show_logs; fail "merge job ended $st"; }
 for k in 0 1 2 3; do
-  grep -q "case $k .* finished in" "$work/slurm-${jid}_$k.out" || fail "array task $k did not run case $k"
+  grep -q "case $k .* finished in" "$work/scour_sweep-${jid}_$k.out" || fail "array task $k did not run case $k"
 done
-grep -q "4 of 4 cases done" "$work/slurm-$mid.out" || fail "the merge job did not merge 4 cases"
+grep -q "4 of 4 cases done" "$work/scour_sweep-merge-$mid.out" || fail "the merge job did not merge 4 cases"
 
 # --merge again, here, and the same checks as the local test.
 "$app" "${args[@]}" --merge
@@ -159,5 +174,69 @@ for r in rows:
     assert float(r["runtime_s"]) > 0, r
 for p in ("scour_vs_hb.png", "scour_vs_rho.png"):
     assert os.path.getsize(os.path.join(out, p)) > 0, p
+PY
+echo "scour_sweep under Slurm: job array and merge: ok"
+
+# 2. The time limit. The reference runs here, uninterrupted, while Slurm runs the same sweep.
+cat > "$work/limit.toml" <<EOF
+scene = "$src/configs/bridge_scour.toml"
+set = ["discretisation.dx=0.1", "time.end=32.0", "output.snapshots=false",
+       "bridge.reservoir_length=3.0", "bridge.gate_to_deck=1.0", "bridge.downstream_length=1.5",
+       "bridge.deck_length=1.0"]
+[[axes]]
+key = "phases.sand.friction_angle"
+values = [30.0, 35.0]
+EOF
+largs=(--config "$work/limit.toml" --output "$work/limit")
+"$app" --config "$work/limit.toml" --output "$work/reference" --jobs 2 -q > "$work/reference.log" 2>&1 &
+ref_pid=$!
+pids+=($ref_pid)
+SECONDS=0
+done_ok=""
+for round in 1 2 3 4 5 6 7 8; do
+  sub=$(cd "$work" && bash "$src/scripts/scour_sweep_submit.sh" --time=1 --signal=B:USR1@25 --mem=1G -- \
+    "${largs[@]}") || fail "scour_sweep_submit.sh failed: $sub"
+  echo "$sub"
+  case "$sub" in *"cases of the sweep are finished"*) done_ok=1; break ;; esac
+  ajid=$(sed -n 's/.*array job \([0-9]*\):.*/\1/p' <<< "$sub")
+  amid=$(sed -n 's/.*merge job \([0-9]*\) after it.*/\1/p' <<< "$sub")
+  [ -n "$ajid" ] && [ -n "$amid" ] || fail "no job ids in the wrapper's output"
+  jobs_submitted+=("$ajid" "$amid")
+  wait_job "$amid" 1500
+  echo "slurm: round $round: merge job $st after $SECONDS s"
+  case "$st" in
+    COMPLETED) done_ok=1; break ;;
+    FAILED) ;;  # exit 4: a case was interrupted; submit again
+    *) show_logs; fail "merge job of round $round ended $st" ;;
+  esac
+done
+for f in "$work"/limit/slurm/*.out; do echo "== $f"; cat "$f"; done
+[ -n "$done_ok" ] || fail "the sweep was not finished after 8 submissions"
+wait "$ref_pid" || { cat "$work/reference.log"; fail "the uninterrupted reference sweep failed"; }
+for k in 0 1; do
+  log=$(ls "$work"/limit/case_${k}_*/bridge_scour.log)
+  grep -q -- "--resume" "$log" || fail "case $k was never resumed (its log: $log)"
+done
+grep -l "interrupted after" "$work"/limit/slurm/scour_sweep-*_*.out > /dev/null ||
+  fail "no array task says its case was interrupted by the time limit's signal"
+/usr/bin/python3 - "$work/reference" "$work/limit" <<'PY' || fail "the resumed sweep differs from the uninterrupted one"
+import csv, filecmp, os, sys
+ref, lim = sys.argv[1:]
+def rows(d):
+    r = list(csv.DictReader(open(os.path.join(d, "sweep.csv"))))
+    for x in r:
+        x.pop("runtime_s")
+    return r
+a, b = rows(ref), rows(lim)
+assert [x["status"] for x in b] == ["ok", "ok"], b
+assert a == b, f"merged sweep.csv differs from the uninterrupted one:\n{a}\n{b}"
+assert [x["phases.sand.friction_angle"] for x in b] == ["30", "35"], b
+for x in b:
+    fr, fl = os.path.join(ref, x["folder"]), os.path.join(lim, x["folder"])
+    for f in sorted(os.listdir(fr)):
+        if f.endswith(".csv"):
+            assert filecmp.cmp(os.path.join(fr, f), os.path.join(fl, f), shallow=False), \
+                f"{x['folder']}/{f} differs from the uninterrupted run"
+print("slurm: time limit: merged sweep.csv and every case's CSV equal the uninterrupted run")
 PY
 echo "scour_sweep under Slurm: ok"

@@ -83,8 +83,6 @@ TEST_CASE("sweep file: bad input names the file, line, key and allowed range", "
              Contains("key 'opening_heights[1]'") && Contains("out of range"));
   CHECK_THAT(error_of("opening_heights = [0.5, 0.5]\nsediment_densities = [1800]\n"),
              Contains("key 'opening_heights[1]': 0.5 m repeats opening_heights[0]"));
-  CHECK_THAT(error_of("sediment_densities = [1800]\n"),
-             Contains("dir/sweep.toml: key 'opening_heights': required key"));
   CHECK_THAT(error_of("opening_heights = 0.5\nsediment_densities = [1800]\n"),
              Contains("key 'opening_heights': wrong type: expected a non-empty array"));
   CHECK_THAT(error_of("opening_heights = [\"a\"]\nsediment_densities = [1800]\n"),
@@ -105,4 +103,71 @@ TEST_CASE("sweep file: bad input names the file, line, key and allowed range", "
   } catch (const ConfigError& e) {
     CHECK_THAT(e.what(), Contains("/nonexistent/sweep.toml: cannot open sweep file"));
   }
+}
+
+TEST_CASE("sweep file: further axes over any scene key, and lists left to the scene", "[sweep]") {
+  const std::string text =
+      "sediment_densities = [1800]\n"
+      "[[axes]]\nkey = \"phases.sand.friction_angle\"\nvalues = [30, 35.5]\n"
+      "[[axes]]\nkey = \"phases.sand.dp_matching\"\nvalues = [\"plane_strain\", "
+      "\"mohr_coulomb\"]\n";
+  auto cfg = parse_sweep_config(text, "dir/sweep.toml");
+  CHECK(cfg.opening_heights.empty());  // the base scene's, filled in by scour_sweep
+  REQUIRE(cfg.axes.size() == 2);
+  CHECK(cfg.axes[0].key == "phases.sand.friction_angle");
+  CHECK(cfg.axes[0].name == "friction_angle");
+  CHECK(cfg.axes[0].values == std::vector<std::string>{"30", "35.5"});  // the integer stays one
+  CHECK(cfg.axes[1].values == std::vector<std::string>{"\"plane_strain\"", "\"mohr_coulomb\""});
+  CHECK(cfg.axes[1].labels == std::vector<std::string>{"plane_strain", "mohr_coulomb"});
+  cfg.opening_heights = {0.5};
+  const auto cases = cfg.cases();
+  REQUIRE(cases.size() == 4);  // the last axis fastest
+  CHECK(cases[1].axis_value == std::vector<int>{0, 1});
+  CHECK(cases[2].axis_value == std::vector<int>{1, 0});
+  CHECK(cases[2].folder == "case_2_hb0.5_rho1800_friction_angle35.5_dp_matchingplane_strain");
+  CHECK_FALSE(cases[1].same_point(cases[2]));
+  // The overrides read back in the repository's bridge scene.
+  std::vector<std::string> set;
+  for (const auto& s : sweep_case_overrides(cases[1], "sand", 1e-3, cfg.axes)) set.push_back(s);
+  CHECK(set.back() == "phases.sand.dp_matching=\"mohr_coulomb\"");
+  const auto scene =
+      apps::load_app_scene(std::string(SPH_SOURCE_DIR) + "/configs/bridge_scour.toml", set);
+  const auto& sand = scene.phases[scene.phase_index("sand")];
+  CHECK(sand.friction_angle == 30);
+  CHECK(sand.rho0 == 1800);
+  // An ensemble's members share the point.
+  cfg.ensemble = 2;
+  CHECK(cfg.cases()[0].same_point(cfg.cases()[1]));
+  CHECK(cfg.cases()[1].folder ==
+        "case_1_hb0.5_rho1800_friction_angle30_dp_matchingplane_strain_m1");
+}
+
+TEST_CASE("sweep file: a bad axis names its key and place", "[sweep]") {
+  using Catch::Contains;
+  const std::string head = "[[axes]]\n";
+  CHECK_THAT(error_of(head + "key = \"x..y\"\nvalues = [1]\n"),
+             Contains("dir/sweep.toml:2: key 'axes[0].key'") && Contains("not a scene key"));
+  CHECK_THAT(error_of(head + "values = [1]\n"), Contains("key 'axes[0].key': required key 'key'"));
+  CHECK_THAT(error_of(head + "key = \"a.b\"\n"),
+             Contains("key 'axes[0].values': required key 'values'"));
+  CHECK_THAT(error_of(head + "key = \"a.b\"\nvalues = []\n"),
+             Contains("key 'axes[0].values': empty list"));
+  CHECK_THAT(error_of(head + "key = \"a.b\"\nvalues = [1, \"x\"]\n"),
+             Contains("key 'axes[0].values[1]'") && Contains("of one kind"));
+  CHECK_THAT(error_of(head + "key = \"a.b\"\nvalues = [1, 1]\n"),
+             Contains("key 'axes[0].values[1]': 1 repeats axes[0].values[0]"));
+  CHECK_THAT(error_of(head + "key = \"a.b\"\nvalues = [[1]]\n"),
+             Contains("key 'axes[0].values[0]': wrong type"));
+  CHECK_THAT(error_of(head + "key = \"a.b\"\nvalues = [1]\nunit = \"m\"\n"),
+             Contains("key 'axes[0].unit': unknown key"));
+  CHECK_THAT(
+      error_of(head + "key = \"a.b\"\nvalues = [1]\n" + head + "key = \"a.b\"\nvalues = [2]\n"),
+      Contains("key 'axes[1].key': \"a.b\" repeats axes[0]"));
+  CHECK_THAT(error_of(head + "key = \"bridge.opening_height\"\nvalues = [1]\n"),
+             Contains("list it in 'opening_heights'"));
+  CHECK_THAT(error_of(head + "key = \"discretisation.perturbation_seed\"\nvalues = [1]\n"),
+             Contains("the ensemble's"));
+  CHECK_THAT(error_of("axes = [1]\n"), Contains("key 'axes': wrong type"));
+  CHECK_THAT(error_of("set = [\"a.b=3\"]\n" + head + "key = \"a.b\"\nvalues = [1]\n"),
+             Contains("key 'set[0]'") && Contains("sets the key of axes[0]"));
 }
