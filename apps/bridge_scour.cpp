@@ -33,6 +33,7 @@
 #include <sph/scene/simulation.hpp>
 
 #include "bridge/diagnostics.hpp"
+#include "bridge/report_grid.hpp"
 #include "common/bridge_template.hpp"
 #include "common/command_line.hpp"
 #include "common/json.hpp"
@@ -44,8 +45,6 @@ using sph::Index;
 using sph::Real;
 using sph::Vec2;
 
-/// The paper's reporting times [s] (figures 13-19).
-constexpr Real kReportTimes[] = {1.8, 5.0, 10.0, 15.0, 20.0};
 /// [s] The window of the mean scour before each reporting time: the instantaneous maximum
 /// jumps by centimetres between samples (single bed columns under the surge).
 constexpr Real kMeanWindow = 1.0;
@@ -69,7 +68,11 @@ struct Options {
 volatile std::sig_atomic_t stop_requested = 0;
 extern "C" void request_stop(int) { stop_requested = 1; }
 
+using bridge::extend_report;
 using bridge::initial_bed_level;
+using bridge::kReportTimes;
+using bridge::kSlots;
+using bridge::ReportGrid;
 using bridge::Sample;
 using bridge::scour_window;
 using bridge::section;
@@ -111,16 +114,17 @@ int run(const sph::SceneConfig& cfg, const Options& opt, const K& kernel) {
   const auto shear_n = static_cast<std::size_t>(std::ceil((b.x_end() - b.x_start()) / shear_bin));
   std::vector<Vec2> traction(shear_n);
   // Reporting times: the paper's within the run, and the end of the run if it is not one.
-  std::vector<Real> report;
-  for (Real t : kReportTimes)
-    if (t <= cfg.time.end + 1e-9) report.push_back(t);
-  if (report.empty() || report.back() < cfg.time.end - 1e-9) report.push_back(cfg.time.end);
+  const ReportGrid grid(cfg.time.start, cfg.time.end);
+  const std::vector<Real>& report = grid.times;
   const std::size_t paper_reports = std::min(report.size(), std::size(kReportTimes));
-  std::vector<std::vector<Real>> shear_avg(report.size(), std::vector<Real>(shear_n, 0));
-  std::vector<int> shear_samples(report.size(), 0);
+  // The time-averaged diagnostics accumulate in a slot per paper time, whether the run reaches
+  // it or not, and one for the end of the run: the same slots for every time.end, so that a run
+  // extended with --resume to a later time.end continues exactly as the longer run.
+  std::vector<std::vector<Real>> shear_avg(kSlots, std::vector<Real>(shear_n, 0));
+  std::vector<int> shear_samples(kSlots, 0);
   std::vector<std::vector<Real>> profiles;  // y_bed at t = 0 and at each reporting time
   // The bed profile averaged over the kMeanWindow before each reporting time.
-  std::vector<sph::BedProfileMean> bed_mean(report.size());
+  std::vector<sph::BedProfileMean> bed_mean(kSlots);
   std::vector<Sample> history;
 
   const std::vector<std::string> hist_cols = {"time_s",
@@ -140,19 +144,6 @@ int run(const sph::SceneConfig& cfg, const Options& opt, const K& kernel) {
                                               "x_max_scour_under_deck_m"};
   const std::string hist_path = opt.output + "/scour_history.csv";
   std::unique_ptr<sph::io::CsvWriter> hist;
-
-  const auto write_deck_field = [&](Real t) {
-    sph::io::CsvWriter f(opt.output + fmt::format("/deck_field_t{}.csv", t),
-                         {"x_m", "y_m", "u_m_per_s", "v_m_per_s", "p_Pa", "phase", "kind"});
-    const Real x_lo = -b.deck_length, x_hi = 2 * b.deck_length;
-    const Real y_lo = -b.bed_thickness, y_hi = b.opening_height + b.deck_thickness + 1.0;
-    for (Index i = 0; i < p.size(); ++i) {
-      const Vec2& x = p.x[i];
-      if (x[0] < x_lo || x[0] > x_hi || x[1] < y_lo || x[1] > y_hi) continue;
-      f.row({x[0], x[1], p.v[i][0], p.v[i][1], p.p[i], static_cast<double>(p.phase[i]),
-             p.is_fluid(i) ? 0.0 : 1.0});
-    }
-  };
 
   const auto sample = [&]() {
     sim.compute_rates();  // the state's pressure, wall state and viscosity at exactly this time
@@ -185,21 +176,20 @@ int run(const sph::SceneConfig& cfg, const Options& opt, const K& kernel) {
     // Time-averaged bed shear over the window that ends at the next reporting time.
     sph::interphase_traction(sim.grid(), p, sim.kernel(), sim.model(), water, sand, b.x_start(),
                              shear_bin, traction);
-    for (std::size_t r = 0; r < report.size(); ++r) {
-      const Real lo = r == 0 ? cfg.time.start : report[r - 1];
-      if (s.t > lo + 1e-9 && s.t <= report[r] + 1e-9) {
-        for (std::size_t k = 0; k < shear_n; ++k) shear_avg[r][k] += traction[k][0];
-        ++shear_samples[r];
+    for (std::size_t j = 0; j < kSlots; ++j) {
+      if (!grid.used(j)) continue;
+      if (s.t > grid.from[j] + 1e-9 && s.t <= grid.to[j] + 1e-9) {
+        for (std::size_t k = 0; k < shear_n; ++k) shear_avg[j][k] += traction[k][0];
+        ++shear_samples[j];
       }
+      if (s.t >= grid.to[j] - kMeanWindow - 1e-9 && s.t <= grid.to[j] + 1e-9)
+        bed_mean[j].add(bed, bopt.y_floor);
     }
-    for (std::size_t r = 0; r < report.size(); ++r)
-      if (s.t >= report[r] - kMeanWindow - 1e-9 && s.t <= report[r] + 1e-9)
-        bed_mean[r].add(bed, bopt.y_floor);
     if (history.size() == 1) profiles.push_back(bed.y_bed);  // the initial bed
     for (Real t : report)
       if (std::abs(s.t - t) < 1e-9) {
         profiles.push_back(bed.y_bed);
-        write_deck_field(t);
+        bridge::write_deck_field(opt.output + fmt::format("/deck_field_t{}.csv", t), p, b);
       }
   };
 
@@ -232,6 +222,7 @@ int run(const sph::SceneConfig& cfg, const Options& opt, const K& kernel) {
     d.put_vector("bridge.bed_mean_flat", flat);
     d.put_vector("bridge.bed_mean_samples", mean_samples);
     d.put("bridge.history_bytes", hist->bytes());
+    d.put("bridge.end_time", cfg.time.end);
   };
   obs.restore = [&](const sph::io::CheckpointData& d) {
     n0 = d.get<Index>("bridge.n0");
@@ -262,6 +253,9 @@ int run(const sph::SceneConfig& cfg, const Options& opt, const K& kernel) {
                              mean_flat.begin() + static_cast<long>((r + 1) * mean_cols));
       bed_mean[r].samples = mean_samples[r];
     }
+    // A longer time.end: checked (and the end slot set) before any output is touched.
+    extend_report(d, grid, sim.time(), kMeanWindow, profiles, shear_avg.back(),
+                  shear_samples.back(), bed_mean.back(), opt.output);
     hist = std::make_unique<sph::io::CsvWriter>(hist_path, hist_cols,
                                                 d.get<long>("bridge.history_bytes"));
   };
@@ -276,8 +270,8 @@ int run(const sph::SceneConfig& cfg, const Options& opt, const K& kernel) {
   dopt.progress = !opt.quiet;
   dopt.progress_label = "bridge_scour: ";
   dopt.sample_interval = opt.sample;
-  dopt.exact_times = report;      // the samples land exactly on the reporting times
-  dopt.final_checkpoint = false;  // the report grid is fixed by time.end: no run to extend
+  dopt.exact_times = report;     // the samples land exactly on the reporting times
+  dopt.final_checkpoint = true;  // a run to extend with --resume --end-time
   const sph::RunSummary run = sph::drive(sim, cfg, dopt, {obs});
   if (run.stopped) {
     fmt::print(stderr,
@@ -301,8 +295,10 @@ int run(const sph::SceneConfig& cfg, const Options& opt, const K& kernel) {
     for (std::size_t c = 0; c < bed.size(); ++c) {
       std::vector<double> row{bed.x[c]};
       for (const auto& pr : profiles) row.push_back(pr[c]);
-      for (std::size_t r = 0; r + 1 < profiles.size(); ++r)
-        row.push_back(bed_mean[r].samples ? bed_mean[r].sum[c] / bed_mean[r].samples : NAN);
+      for (std::size_t r = 0; r + 1 < profiles.size(); ++r) {
+        const sph::BedProfileMean& m = bed_mean[grid.slot[r]];
+        row.push_back(m.samples ? m.sum[c] / m.samples : NAN);
+      }
       f.row(row);
     }
   }
@@ -321,8 +317,10 @@ int run(const sph::SceneConfig& cfg, const Options& opt, const K& kernel) {
     sph::io::CsvWriter f(opt.output + "/bed_shear.csv", cols);
     for (std::size_t c = 0; c < shear_n; ++c) {
       std::vector<double> row{b.x_start() + (static_cast<Real>(c) + 0.5) * shear_bin};
-      for (std::size_t r = 0; r < report.size(); ++r)
-        row.push_back(shear_samples[r] ? shear_avg[r][c] / shear_samples[r] : std::nan(""));
+      for (std::size_t r = 0; r < report.size(); ++r) {
+        const std::size_t j = grid.slot[r];
+        row.push_back(shear_samples[j] ? shear_avg[j][c] / shear_samples[j] : std::nan(""));
+      }
       f.row(row);
     }
   }
@@ -408,7 +406,7 @@ int run(const sph::SceneConfig& cfg, const Options& opt, const K& kernel) {
   std::vector<bridge::ReportScour> rs(report.size());
   for (std::size_t r = 0; r < report.size(); ++r) {
     const Sample* s = at(report[r]);
-    bed_mean[r].mean(bed, mean_bed);
+    bed_mean[grid.slot[r]].mean(bed, mean_bed);
     rs[r] = {s ? s->deck_scour : Real(NAN),
              bridge::mean_before(history, report[r], kMeanWindow,
                                  [](const Sample& h) { return h.deck_scour; }),

@@ -178,11 +178,14 @@ class Runner {
     const fs::path part = folders_.partial_dir(k), dir = folders_.final_dir(k);
     // A case stopped by a signal (or killed) with this sweep's settings continues from its
     // newest checkpoint; anything else starts again from an empty folder.
-    const bool resume = before.resumable;
+    // A finished case run to an earlier time.end continues from its final checkpoint.
+    const bool extend = before.extendable;
+    const bool resume = before.resumable || extend;
     const double runtime_before =
         resume && std::isfinite(before.runtime_s) ? before.runtime_s : 0.0;
     std::error_code ec;
-    if (!resume) fs::remove_all(part, ec);
+    if (!before.resumable) fs::remove_all(part, ec);
+    if (!ec && extend) fs::rename(dir, part, ec);
     if (!ec) fs::remove_all(dir, ec);
     if (!ec) fs::create_directories(part, ec);
     if (!ec) ec = write_status(k, part, "running", -1, "", runtime_before);
@@ -213,9 +216,10 @@ class Runner {
     const pid_t pid = sweep::spawn_logged(argv, log, threads_);
     sweep::add_child(pid);
     const char* why =
-        resume                          ? (before.status == "interrupted"
-                                               ? " (resuming from its checkpoint: it was interrupted)"
-                                               : " (resuming from its checkpoint: an earlier run was cut short)")
+        extend   ? " (extending it to the new time.end from its final checkpoint)"
+        : resume ? (before.status == "interrupted"
+                        ? " (resuming from its checkpoint: it was interrupted)"
+                        : " (resuming from its checkpoint: an earlier run was cut short)")
         : before.status == "failed"     ? " (it failed before: re-running)"
         : before.status == "incomplete" ? " (an earlier run was cut short: re-running)"
         : before.status == "interrupted"
@@ -244,6 +248,8 @@ class Runner {
         .set("threads", threads_)
         .set("host", sph::io::host_name())
         .set("config_hash", k.config_hash)
+        .set("extend_hash", k.extend_hash)
+        .set("end_time_s", k.end_time)
         .set("log", "bridge_scour.log");
     try {
       st.write((dir / "status.json").string());

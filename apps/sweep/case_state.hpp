@@ -26,6 +26,10 @@ struct Case {
   std::vector<std::string>
       sets;                 ///< the sweep's overrides, then the command line's, then hb, rho_s
   std::string config_hash;  ///< FNV-1a of the resolved scene (docs/config.md's run.json)
+  /// FNV-1a of the resolved scene with time.end set to a fixed value: equal for a case that
+  /// differs by its end time only (a finished case then extends with --resume)
+  std::string extend_hash;
+  double end_time = 0;  ///< [s] the case's time.end
 };
 
 struct Folders {
@@ -45,6 +49,9 @@ struct CaseState {
   int exit_code = -1;
   double runtime_s = NAN;  ///< [s] wall time of every attempt so far
   bool resumable = false;
+  /// A finished case of these settings but an earlier time.end, with its final checkpoint:
+  /// "stale", but continued (--resume) instead of run again.
+  bool extendable = false;
   std::unique_ptr<sph::apps::Json> summary;
 };
 
@@ -94,6 +101,10 @@ inline CaseState case_state(const Folders& f, const Case& k) {
   }
   if (sph::apps::string_or_empty(member(st.get(), "config_hash")) != k.config_hash) {
     s.status = "stale";
+    const double end = sph::apps::number_or_nan(member(st.get(), "end_time_s"));
+    s.extendable = !k.extend_hash.empty() &&
+                   sph::apps::string_or_empty(member(st.get(), "extend_hash")) == k.extend_hash &&
+                   end < k.end_time && has_checkpoint(dir);
     return s;
   }
   s.summary = sph::apps::read_json_file((dir / "summary.json").string());

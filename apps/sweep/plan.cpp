@@ -151,7 +151,16 @@ Plan make_plan(const std::string& config, int ensemble, const std::vector<std::s
     for (const std::string& s : sph::sweep_case_overrides(c, plan.sediment_phase,
                                                           plan.sweep.perturbation, plan.sweep.axes))
       k.sets.push_back(s);
-    k.config_hash = fnv1a(load_case_scene(plan, k).resolved_json);
+    const sph::SceneConfig scene = load_case_scene(plan, k);
+    k.config_hash = fnv1a(scene.resolved_json);
+    k.end_time = scene.time.end;
+    std::vector<std::string> fixed_end = k.sets;  // the same scene but for time.end
+    fixed_end.push_back(fmt::format("time.end={}", scene.time.start + 1.0));
+    try {
+      k.extend_hash = fnv1a(sph::apps::load_app_scene(plan.scene, fixed_end).resolved_json);
+    } catch (const sph::ConfigError&) {
+      k.extend_hash.clear();  // cannot tell: a changed end time re-runs the case
+    }
     plan.cases.push_back(std::move(k));
   }
   return plan;

@@ -2,7 +2,8 @@
 # bridge_scour --resume: a coarse, short run stopped at --max-steps (exit 5) and resumed gives
 # the same outputs, byte for byte, as the uninterrupted run: the time series, the scour history,
 # the time-averaged bed shear, the profiles, the deck field, snapshots and XDMF index, and the
-# same summary.json apart from wall time and command line.
+# same summary.json apart from wall time and command line; a finished run extended with
+# --resume --end-time equals the longer straight run, and an extension too short is refused.
 set -u
 app=$1
 work=$2
@@ -37,4 +38,29 @@ if not ok:
     sys.exit(1)
 PY
 echo "ok bridge_scour stopped at step 150 and resumed: $(echo $files | wc -w) output files byte-identical"
+
+# Extend by resume: a run to 1 s resumed with --end-time 2.2 (past the paper's 1.8 s) equals the
+# straight 2.2 s run, every output byte for byte and the same set of files (the 1 s report and
+# its deck field dropped); a run to 1.5 s cannot be extended to 2.2 s (the 1 s mean before the
+# new end began before its checkpoint): exit 4, a message naming the shortest extension, and
+# its outputs untouched.
+small=(--set discretisation.dx=0.1 --set bridge.reservoir_length=3.0 --set bridge.gate_to_deck=1.0
+       --set bridge.downstream_length=1.5 --set bridge.deck_length=1.0 -q)
+"$app" "${small[@]}" --end-time 2.2 -o "$work/long" > "$work/long.log" 2>&1 || { echo "FAIL long run"; fail=1; }
+"$app" "${small[@]}" --end-time 1.0 -o "$work/extended" > "$work/extended.log" 2>&1 || { echo "FAIL 1 s run"; fail=1; }
+[ -e "$work/extended/deck_field_t1.csv" ] || { echo "FAIL the 1 s run has no deck field at its end"; fail=1; }
+"$app" "${small[@]}" --end-time 2.2 -o "$work/extended" --resume >> "$work/extended.log" 2>&1 || { echo "FAIL extension"; cat "$work/extended.log"; fail=1; }
+diff <(cd "$work/long" && ls) <(cd "$work/extended" && ls) || { echo "FAIL the extended run's files differ"; fail=1; }
+for f in $(cd "$work/long" && ls *.csv *.h5 *.xdmf); do
+  cmp -s "$work/long/$f" "$work/extended/$f" || { echo "FAIL extended $f differs"; fail=1; }
+done
+diff <(grep -v '"wall_time\|"command_line\|"resumed_from_time_s' "$work/long/summary.json") \
+  <(grep -v '"wall_time\|"command_line\|"resumed_from_time_s' "$work/extended/summary.json") || { echo "FAIL extended summary.json differs"; fail=1; }
+"$app" "${small[@]}" --end-time 1.5 -o "$work/short" > /dev/null 2>&1 || { echo "FAIL 1.5 s run"; fail=1; }
+cp -r "$work/short" "$work/short.before"
+rc=0; "$app" "${small[@]}" --end-time 2.2 -o "$work/short" --resume > "$work/short.log" 2>&1 || rc=$?
+[ "$rc" -eq 4 ] || { echo "FAIL too short an extension: exit $rc, expected 4"; fail=1; }
+grep -q "cannot extend the run from t = .* to 2.2 s: .*extend to at least 2.4" "$work/short.log" || { echo "FAIL message: $(cat "$work/short.log")"; fail=1; }
+diff -r -x run.log "$work/short" "$work/short.before" > /dev/null || { echo "FAIL the refused extension changed the outputs"; fail=1; }
+echo "ok bridge_scour extended from 1 s to 2.2 s = the straight 2.2 s run; 1.5 s -> 2.2 s refused, outputs untouched"
 exit $fail

@@ -5,7 +5,8 @@
 # that fails on one case) is reported with its exit code and log while the others finish; the
 # report-time columns and changed settings (a fake bridge_scour that writes a summary); bad input
 # exits 2 and writes nothing; a sweep stopped by SIGUSR1 exits 5 and its rerun resumes both cases
-# to the straight sweep's outputs. The one test that runs two simulations at once (--jobs 2).
+# to the straight sweep's outputs; the finished sweep extended to a later time.end equals the
+# straight longer sweep. The one test that runs two simulations at once (--jobs 2).
 set -eu
 app=$1; src=$2; work=$3
 rm -rf "$work"; mkdir -p "$work"
@@ -176,6 +177,23 @@ sed -n 2p "$work/fake/sweep.csv" | grep -q "^0,0.3,1800,0.01,,0.03,0.04,[0-9.e-]
 expect_rc 4 "$work/merge2.log" "$app" --config "$work/sweep.toml" --output "$work/fake" --merge
 [ "$(grep -c " stale$" "$work/merge2.log")" -eq 4 ] || fail "$(cat "$work/merge2.log")"
 
+# same_sweep A B: sweep.csv equal but for runtime_s, each case the same files, its CSVs equal.
+same_sweep() {
+  /usr/bin/python3 - "$1" "$2" <<'PY'
+import csv, filecmp, os, sys
+a, b = sys.argv[1:]
+rows = lambda d: [{k: v for k, v in r.items() if k != "runtime_s"}
+                  for r in csv.DictReader(open(os.path.join(d, "sweep.csv")))]
+assert rows(a) == rows(b), (rows(a), rows(b))
+for r in rows(b):
+    fa, fb = os.path.join(a, r["folder"]), os.path.join(b, r["folder"])
+    assert sorted(os.listdir(fa)) == sorted(os.listdir(fb)), r["folder"]
+    for f in os.listdir(fa):
+        if f.endswith(".csv"):
+            assert filecmp.cmp(os.path.join(fa, f), os.path.join(fb, f), shallow=False), f
+PY
+}
+
 # Stopped by a signal: SIGUSR1 (what Slurm's --signal=B:USR1 sends) once both cases are past
 # their start; each case checkpoints, the sweep exits 5 with the cases "interrupted"; the rerun
 # resumes them and ends with the outputs of an uninterrupted sweep, byte for byte.
@@ -202,16 +220,12 @@ grep -q '"status": "interrupted"' "$work"/stopped/case_0_*.partial/status.json |
 "$app" --config "$work/long.toml" --output "$work/stopped" > "$work/stop2.log" 2>&1 || fail "the resumed sweep failed"
 [ "$(grep -c "started (resuming from its checkpoint: it was interrupted)" "$work/stop2.log")" -eq 2 ] ||
   fail "the rerun did not resume both cases: $(cat "$work/stop2.log")"
-/usr/bin/python3 - "$work/straight" "$work/stopped" <<'PY' || fail "the resumed sweep differs from the straight one"
-import csv, filecmp, os, sys
-a, b = sys.argv[1:]
-rows = lambda d: [{k: v for k, v in r.items() if k != "runtime_s"}
-                  for r in csv.DictReader(open(os.path.join(d, "sweep.csv")))]
-assert rows(a) == rows(b), (rows(a), rows(b))
-for r in rows(b):
-    for f in os.listdir(os.path.join(a, r["folder"])):
-        if f.endswith(".csv"):
-            assert filecmp.cmp(os.path.join(a, r["folder"], f), os.path.join(b, r["folder"], f),
-                               shallow=False), f"{r['folder']}/{f}"
-PY
+same_sweep "$work/straight" "$work/stopped" || fail "the resumed sweep differs from the straight one"
+# Extending the whole sweep: --set time.end=3.2 on the finished 2 s sweep continues each case
+# from its final checkpoint and ends as a straight 3.2 s sweep, byte for byte.
+"$app" --config "$work/long.toml" --output "$work/straight32" --set time.end=3.2 -q || fail "the straight 3.2 s sweep failed"
+"$app" --config "$work/long.toml" --output "$work/stopped" --set time.end=3.2 > "$work/extend.log" 2>&1 || fail "the extended sweep failed"
+[ "$(grep -c "started (extending it to the new time.end from its final checkpoint)" "$work/extend.log")" -eq 2 ] ||
+  fail "the sweep did not extend both cases: $(cat "$work/extend.log")"
+same_sweep "$work/straight32" "$work/stopped" || fail "the extended sweep differs from the straight one"
 echo "scour_sweep local mode: ok"
