@@ -27,6 +27,7 @@
 #include <sph/diag/wall_force.hpp>
 #include <sph/io/text_output.hpp>
 #include <sph/kernels/kernels.hpp>
+#include <sph/scene/builder.hpp>
 #include <sph/scene/driver.hpp>
 #include <sph/scene/run.hpp>
 #include <sph/scene/run_folder.hpp>
@@ -540,6 +541,8 @@ int main(int argc, char** argv) {
                              "bridge_scour needs a scene with a [bridge] table (see "
                              "configs/bridge_scour.toml)");
     sph::apps::add_deck_probes(cfg, bridge, opt.sample);
+    // A scene too large for this machine is a scene error, before the output folder exists.
+    sph::check_scene_fits(cfg, sph::estimated_particle_count(cfg), sph::available_memory_bytes());
     for (const std::string& ph : {bridge.water_phase, bridge.sediment_phase})
       if (cfg.phase_index(ph) < 0)
         throw sph::ConfigError(

@@ -1,5 +1,6 @@
 // scour_sweep: bridge_scour over a grid of opening heights x sediment densities (the seed
-// paper's section 5), each case a bridge_scour subprocess in its own folder.
+// paper's section 5) x any further scene keys ([[axes]]), each case a bridge_scour subprocess in
+// its own folder.
 //   scour_sweep --config FILE --output OUT [--jobs J] [--threads T] [--set key=value ...] [--dx DX]
 //   scour_sweep ... --list | --list-unfinished | --case K | --merge   (distributed: Slurm,
 //   parallel)
@@ -327,7 +328,8 @@ std::string find_app(const std::string& given) {
 
 int main(int argc, char** argv) {
   CLI::App cli{
-      "libsph: bridge_scour over a grid of opening heights x sediment densities (seed section 5)"};
+      "libsph: bridge_scour over a grid of opening heights x sediment densities (seed section 5) "
+      "x any further scene keys ([[axes]] in the sweep file)"};
   Options opt;
   cli.add_option("--config,-c", opt.config, "sweep file (configs/scour_sweep.toml)")
       ->capture_default_str();
@@ -381,7 +383,8 @@ int main(int argc, char** argv) {
 
   Plan plan;
   try {
-    plan = sweep::make_plan(opt.config, opt.ensemble, opt.sets);
+    const bool runs_here = !(opt.list || opt.list_unfinished || opt.merge);
+    plan = sweep::make_plan(opt.config, opt.ensemble, opt.sets, runs_here);
     if (opt.case_index >= static_cast<int>(plan.cases.size()))
       throw sph::ConfigError("--case", "",
                              fmt::format("case {} does not exist: {} has cases 0 ... {}",

@@ -60,6 +60,8 @@ ROWS = [
      ["phases.sand.suspension_fraction=0.7"]),
     ("deck_0.1", "deck thickness 0.1 m", ["bridge.deck_thickness=0.1"]),
     ("deck_0.2", "deck thickness 0.2 m", ["bridge.deck_thickness=0.2"]),
+    ("deck_0.1_fast", "deck thickness 0.1 m, leapfrog + implicit_excess (issue 15's speed options)",
+     ["bridge.deck_thickness=0.1", 'numerics.integrator="leapfrog"', IMPLICIT]),
     ("downstream_12", "downstream length 12 m (no end-wall reflection at the deck by 10 s)",
      ["bridge.downstream_length=12.0"]),
     ("shields", "Shields surface-erosion threshold (d50 1.5 mm, Soulsby-Whitehouse)",

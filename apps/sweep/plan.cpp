@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <sph/scene/builder.hpp>
 
 #include "app_helpers.hpp"
 #include "common/bridge_template.hpp"
@@ -88,7 +89,8 @@ std::string describe(const Plan& plan, const Case& k) {
   return s + ")";
 }
 
-Plan make_plan(const std::string& config, int ensemble, const std::vector<std::string>& cli_sets) {
+Plan make_plan(const std::string& config, int ensemble, const std::vector<std::string>& cli_sets,
+               bool check_fits) {
   Plan plan;
   plan.sweep = sph::load_sweep_config(config);
   if (ensemble > 0) plan.sweep.ensemble = ensemble;
@@ -152,6 +154,10 @@ Plan make_plan(const std::string& config, int ensemble, const std::vector<std::s
                                                           plan.sweep.perturbation, plan.sweep.axes))
       k.sets.push_back(s);
     const sph::SceneConfig scene = load_case_scene(plan, k);
+    // Too large for this machine: an error of the sweep, before any case runs.
+    if (check_fits)
+      sph::check_scene_fits(scene, sph::estimated_particle_count(scene),
+                            sph::available_memory_bytes());
     k.config_hash = fnv1a(scene.resolved_json);
     k.end_time = scene.time.end;
     std::vector<std::string> fixed_end = k.sets;  // the same scene but for time.end

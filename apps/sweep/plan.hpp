@@ -21,8 +21,10 @@ struct Plan {
 /// Reads the sweep file `config` (with `ensemble` members per point if > 0, overriding the
 /// file's), the base scene with the file's and the command line's overrides `cli_sets`, and every
 /// case's scene. Opening heights or sediment densities the file does not list are the base
-/// scene's (one value).
-Plan make_plan(const std::string& config, int ensemble, const std::vector<std::string>& cli_sets);
+/// scene's (one value). With `check_fits`, a case too large for this machine's memory is an
+/// error (not for --list or --merge: a login node is not the machine that runs the cases).
+Plan make_plan(const std::string& config, int ensemble, const std::vector<std::string>& cli_sets,
+               bool check_fits = true);
 
 /// "case K (hb = 0.5 m, rho_s = 1800 kg/m^3, friction_angle = 35, ensemble member 2)".
 std::string describe(const Plan& plan, const Case& k);

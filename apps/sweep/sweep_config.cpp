@@ -143,8 +143,8 @@ class Reader {
     return *v;
   }
 
-  /// The optional array of "key=value" strings.
-  std::vector<std::string> sets(std::string_view key) {
+  /// The optional array of "key=value" strings; none may set a key of `axes`.
+  std::vector<std::string> sets(std::string_view key, const std::vector<SweepAxis>& axes) {
     const std::string k(key);
     const std::string what = "an array of \"key=value\" strings, e.g. [\"time.end=2.0\"]";
     const toml::node* n = root_.get(key);
@@ -170,6 +170,11 @@ class Reader {
                fmt::format("\"{}\" sets the sweep's own axis; list the values in "
                            "'opening_heights' instead",
                            text));
+      for (std::size_t q = 0; q < axes.size(); ++q)
+        if (path == axes[q].key)
+          fail(&e, ek,
+               fmt::format("\"{}\" sets the key of axes[{}]; list its values there instead", text,
+                           q));
       out.push_back(text);
     }
     return out;
@@ -367,17 +372,7 @@ SweepConfig parse_sweep_config(std::string_view text, const std::string& source)
   cfg.opening_heights = r.numbers("opening_heights", "m", 0);
   cfg.sediment_densities = r.numbers("sediment_densities", "kg/m^3", 1e5);
   cfg.axes = r.axes();
-  cfg.sets = r.sets("set");
-  for (std::size_t i = 0; i < cfg.sets.size(); ++i)
-    for (std::size_t q = 0; q < cfg.axes.size(); ++q) {
-      std::string path = cfg.sets[i].substr(0, cfg.sets[i].find('='));
-      path.erase(0, path.find_first_not_of(" \t"));
-      path.erase(path.find_last_not_of(" \t") + 1);
-      if (path == cfg.axes[q].key)
-        r.fail(root.get("set"), fmt::format("set[{}]", i),
-               fmt::format("\"{}\" sets the key of axes[{}]; list its values there instead",
-                           cfg.sets[i], q));
-    }
+  cfg.sets = r.sets("set", cfg.axes);
   cfg.ensemble = r.integer("ensemble", 1, 1, 1000);
   cfg.perturbation = r.number("perturbation", cfg.perturbation, 0, 0.1, "dx");
   return cfg;
