@@ -25,7 +25,7 @@ bad=$(grep -rn 'getenv' libsph)
 
 # Files over the limit, with the length they may not exceed.
 declare -A allowed=(
-  [apps/convergence.cpp]=792
+  [apps/convergence.cpp]=625
   [tests/unit/test_config.cpp]=711
 )
 while read -r n f; do
