@@ -4,10 +4,11 @@
 #  1. the 2 x 2 sweep of test_scour_sweep.sh submitted by hand as a job array with
 #     scripts/scour_sweep.slurm (one task at a time: --array=0-3%1), the merge as a dependent job,
 #     sweep.csv checked;
-#  2. the time limit: a sweep over a further axis (the friction angle, 2 cases of about 40 s)
+#  2. the time limit: a sweep over a further axis (the friction angle, 2 cases of about 65 s)
 #     submitted with scripts/scour_sweep_submit.sh under a 1-minute limit with the warning signal
-#     (--signal=B:USR1@25: Slurm signals the task 5-35 s after it starts), submitted again until
-#     the merge succeeds; every case must have been interrupted and resumed, and the merged
+#     (--signal=B:USR1@25: Slurm signals the task 5-35 s after it starts), then submitted again
+#     with a 10-minute limit until the merge succeeds; every case must have been interrupted and
+#     resumed, and the merged
 #     sweep.csv (apart from runtime_s) and every case's CSV outputs must equal an uninterrupted
 #     local run of the same sweep, byte for byte.
 # Every daemon this test starts is stopped by its pid whatever happens. If Slurm cannot be
@@ -180,7 +181,7 @@ echo "scour_sweep under Slurm: job array and merge: ok"
 # 2. The time limit. The reference runs here, uninterrupted, while Slurm runs the same sweep.
 cat > "$work/limit.toml" <<EOF
 scene = "$src/configs/bridge_scour.toml"
-set = ["discretisation.dx=0.1", "time.end=32.0", "output.snapshots=false",
+set = ["discretisation.dx=0.1", "time.end=56.0", "output.snapshots=false",
        "bridge.reservoir_length=3.0", "bridge.gate_to_deck=1.0", "bridge.downstream_length=1.5",
        "bridge.deck_length=1.0"]
 [[axes]]
@@ -193,8 +194,13 @@ ref_pid=$!
 pids+=($ref_pid)
 SECONDS=0
 done_ok=""
-for round in 1 2 3 4 5 6 7 8; do
-  sub=$(cd "$work" && bash "$src/scripts/scour_sweep_submit.sh" --time=1 --signal=B:USR1@25 --mem=1G -- \
+# The first submission under a 1-minute limit (the cases, about 65 s each alone here, are
+# signalled 5-35 s after they start, before they can finish on a machine up to 1.8x faster); the
+# next ones with the script's own --signal and a 10-minute limit, so they finish.
+for round in 1 2 3; do
+  limit=(--time=10)
+  [ "$round" -eq 1 ] && limit=(--time=1 --signal=B:USR1@25)
+  sub=$(cd "$work" && bash "$src/scripts/scour_sweep_submit.sh" "${limit[@]}" --mem=1G -- \
     "${largs[@]}") || fail "scour_sweep_submit.sh failed: $sub"
   echo "$sub"
   case "$sub" in *"cases of the sweep are finished"*) done_ok=1; break ;; esac
@@ -211,7 +217,7 @@ for round in 1 2 3 4 5 6 7 8; do
   esac
 done
 for f in "$work"/limit/slurm/*.out; do echo "== $f"; cat "$f"; done
-[ -n "$done_ok" ] || fail "the sweep was not finished after 8 submissions"
+[ -n "$done_ok" ] || fail "the sweep was not finished after 3 submissions"
 wait "$ref_pid" || { cat "$work/reference.log"; fail "the uninterrupted reference sweep failed"; }
 for k in 0 1; do
   log=$(ls "$work"/limit/case_${k}_*/bridge_scour.log)
