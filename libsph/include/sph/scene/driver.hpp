@@ -187,15 +187,17 @@ RunSummary drive_run(Sim& sim, const SceneConfig& cfg, const DriveOptions& opt,
     checks.after_step(p, sim.model(), step_state(sim), sim.last_limit_dt(), *folder, fluid0);
     record();
     progress.update(step_state(sim));
-    if (opt.stop && *opt.stop) {
-      s.stopped = true;
-      break;
-    }
     bool done = false;
     if (sim.time() >= t_next - eps) {
       for (const auto& o : observers)
         if (o.sample) o.sample(sim);
       for (const auto& o : observers) done = done || (o.done && o.done(sim));
+    }
+    // A stop after the sample of this step's time, if it has one: the resumed run's next sample
+    // time lies after the checkpoint's, so a sample skipped here would be lost.
+    if (opt.stop && *opt.stop) {
+      s.stopped = true;
+      break;
     }
     const double since = std::chrono::duration<double>(clock::now() - last_ck_wall).count();
     if (sim.time() >= next_ck - eps || (wall_every > 0 && since >= wall_every)) {
