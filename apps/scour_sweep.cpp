@@ -136,9 +136,6 @@ class Runner {
     return not_ok;
   }
 
-  /// Cases stopped by a signal in run(); the next run of the sweep resumes them.
-  int interrupted() const { return interrupted_; }
-
  private:
   struct Job {
     const Case* k;
@@ -178,8 +175,8 @@ class Runner {
     const CaseState before = case_state(folders_, k);
     const fs::path part = folders_.partial_dir(k), dir = folders_.final_dir(k);
     // A case stopped by a signal (or killed) with this sweep's settings continues from its
-    // newest checkpoint; anything else starts again from an empty folder.
-    // A finished case run to an earlier time.end continues from its final checkpoint.
+    // newest checkpoint, a finished one run to an earlier time.end from its final checkpoint;
+    // anything else starts again from an empty folder.
     const bool extend = before.extendable;
     const bool resume = before.resumable || extend;
     const double runtime_before =

@@ -23,6 +23,7 @@ import argparse
 import csv
 import json
 import os
+import statistics
 import subprocess
 import sys
 import time
@@ -108,12 +109,11 @@ def cm(v):
 
 
 def mean_std(vals):
+    """Mean and sample standard deviation of the known values (None where there are too few)."""
     vals = [v for v in vals if v is not None]
     if not vals:
         return None, None
-    mean = sum(vals) / len(vals)
-    var = sum((v - mean) ** 2 for v in vals) / (len(vals) - 1) if len(vals) > 1 else None
-    return mean, (var ** 0.5 if var is not None else None)
+    return statistics.mean(vals), statistics.stdev(vals) if len(vals) > 1 else None
 
 
 def ensemble_lines(args, rows, members):

@@ -6,7 +6,9 @@
 #include <limits>
 #include <sph/diag/bed_profile.hpp>
 #include <sph/diag/front.hpp>
+#include <sph/io/text_output.hpp>
 #include <sph/particles/particles.hpp>
+#include <string>
 #include <vector>
 
 #include "common/bridge_template.hpp"
@@ -109,5 +111,21 @@ struct ReportScour {
   Real deck_max, deck_mean, deck_profile;
   Real window_max, window_mean, window_profile;
 };
+
+/// deck_field_tT.csv at `path`: position, velocity, pressure, phase and kind (0 fluid, 1 wall)
+/// of every particle around the deck (x from -L to 2L, y from the bed's floor to 1 m above the
+/// deck).
+inline void write_deck_field(const std::string& path, const sph::Particles<2>& p,
+                             const sph::apps::BridgeConfig& b) {
+  sph::io::CsvWriter f(path, {"x_m", "y_m", "u_m_per_s", "v_m_per_s", "p_Pa", "phase", "kind"});
+  const Real x_lo = -b.deck_length, x_hi = 2 * b.deck_length;
+  const Real y_lo = -b.bed_thickness, y_hi = b.opening_height + b.deck_thickness + 1.0;
+  for (sph::Index i = 0; i < p.size(); ++i) {
+    const sph::Vec2& x = p.x[i];
+    if (x[0] < x_lo || x[0] > x_hi || x[1] < y_lo || x[1] > y_hi) continue;
+    f.row({x[0], x[1], p.v[i][0], p.v[i][1], p.p[i], static_cast<double>(p.phase[i]),
+           p.is_fluid(i) ? 0.0 : 1.0});
+  }
+}
 
 }  // namespace bridge

@@ -1,5 +1,5 @@
 #pragma once
-// bridge_scour's reporting times, what it writes at each (the deck field), and the slots its
+// bridge_scour's reporting times and the slots its
 // time-averaged diagnostics (bed shear, mean bed) accumulate in: one per paper time, reached or
 // not, and one for the end of the run, so a checkpoint serves any later end time, and what a run
 // extended with --resume to a later time.end must change in the slots it restores (docs/bridge.md,
@@ -12,13 +12,9 @@
 #include <sph/core/types.hpp>
 #include <sph/diag/bed_profile.hpp>
 #include <sph/io/checkpoint.hpp>
-#include <sph/io/text_output.hpp>
-#include <sph/particles/particles.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include "common/bridge_template.hpp"
 
 namespace bridge {
 
@@ -63,22 +59,6 @@ struct ReportGrid {
   /// Whether slot j collects samples (the end slot only if the end is not a paper time).
   bool used(std::size_t j) const { return j != kEndSlot || !end_is_paper; }
 };
-
-/// deck_field_tT.csv at `path`: position, velocity, pressure, phase and kind (0 fluid, 1 wall)
-/// of every particle around the deck (x from -L to 2L, y from the bed's floor to 1 m above the
-/// deck).
-inline void write_deck_field(const std::string& path, const sph::Particles<2>& p,
-                             const sph::apps::BridgeConfig& b) {
-  sph::io::CsvWriter f(path, {"x_m", "y_m", "u_m_per_s", "v_m_per_s", "p_Pa", "phase", "kind"});
-  const Real x_lo = -b.deck_length, x_hi = 2 * b.deck_length;
-  const Real y_lo = -b.bed_thickness, y_hi = b.opening_height + b.deck_thickness + 1.0;
-  for (sph::Index i = 0; i < p.size(); ++i) {
-    const sph::Vec2& x = p.x[i];
-    if (x[0] < x_lo || x[0] > x_hi || x[1] < y_lo || x[1] > y_hi) continue;
-    f.row({x[0], x[1], p.v[i][0], p.v[i][1], p.p[i], static_cast<double>(p.phase[i]),
-           p.is_fluid(i) ? 0.0 : 1.0});
-  }
-}
 
 /// On --resume from a checkpoint of a run with another time.end (bridge.end_time): the end
 /// slot as the longer run would hold it at the checkpoint's time `t`, the profile and deck field

@@ -26,8 +26,9 @@ struct Case {
   std::vector<std::string>
       sets;                 ///< the sweep's overrides, then the command line's, then hb, rho_s
   std::string config_hash;  ///< FNV-1a of the resolved scene (docs/config.md's run.json)
-  /// FNV-1a of the resolved scene with time.end set to a fixed value: equal for a case that
-  /// differs by its end time only (a finished case then extends with --resume)
+  /// FNV-1a of the scene's physics_json (the resolved scene without the keys a --resume may
+  /// change: time.end, [checkpoint]): equal for a case that differs by those only, which a
+  /// finished case with a later time.end then extends with --resume
   std::string extend_hash;
   double end_time = 0;  ///< [s] the case's time.end
 };

@@ -160,13 +160,7 @@ Plan make_plan(const std::string& config, int ensemble, const std::vector<std::s
                             sph::available_memory_bytes());
     k.config_hash = fnv1a(scene.resolved_json);
     k.end_time = scene.time.end;
-    std::vector<std::string> fixed_end = k.sets;  // the same scene but for time.end
-    fixed_end.push_back(fmt::format("time.end={}", scene.time.start + 1.0));
-    try {
-      k.extend_hash = fnv1a(sph::apps::load_app_scene(plan.scene, fixed_end).resolved_json);
-    } catch (const sph::ConfigError&) {
-      k.extend_hash.clear();  // cannot tell: a changed end time re-runs the case
-    }
+    k.extend_hash = fnv1a(scene.physics_json);  // what a --resume may not change
     plan.cases.push_back(std::move(k));
   }
   return plan;
