@@ -181,7 +181,7 @@ echo "scour_sweep under Slurm: job array and merge: ok"
 # 2. The time limit. The reference runs here, uninterrupted, while Slurm runs the same sweep.
 cat > "$work/limit.toml" <<EOF
 scene = "$src/configs/bridge_scour.toml"
-set = ["discretisation.dx=0.1", "time.end=56.0", "output.snapshots=false",
+set = ["discretisation.dx=0.1", "time.end=84.0", "output.snapshots=false",
        "bridge.reservoir_length=3.0", "bridge.gate_to_deck=1.0", "bridge.downstream_length=1.5",
        "bridge.deck_length=1.0"]
 [[axes]]
@@ -194,9 +194,10 @@ ref_pid=$!
 pids+=($ref_pid)
 SECONDS=0
 done_ok=""
-# The first submission under a 1-minute limit (the cases, about 65 s each alone here, are
-# signalled 5-35 s after they start, before they can finish on a machine up to 1.8x faster); the
-# next ones with the script's own --signal and a 10-minute limit, so they finish.
+# The first submission under a 1-minute limit (the cases, about 65 s each alone here with the
+# bridge's leapfrog, are signalled 5-35 s after they start, before they can finish on a machine up
+# to 1.8x faster); the next ones with the script's own --signal and a 10-minute limit, so they
+# finish.
 for round in 1 2 3; do
   limit=(--time=10)
   [ "$round" -eq 1 ] && limit=(--time=1 --signal=B:USR1@25)
