@@ -572,6 +572,8 @@ int main(int argc, char** argv) {
                opt.config, opt.output, bridge.opening_height,
                cfg.phases[cfg.phase_index(bridge.sediment_phase)].rho0, cfg.discretisation.dx,
                cfg.time.end);
+    const auto thin = sph::apps::deck_thickness_warning(bridge, cfg.discretisation.dx, 2 * cfg.h());
+    if (!thin.empty()) fmt::print(stderr, "bridge_scour: warning: {}\n", thin);
     rc = sph::with_kernel<2>(cfg.discretisation.kernel, cfg.h(),
                              [&](const auto& W) { return run(cfg, opt, W); });
   } catch (const sph::NumericalFailure& e) {

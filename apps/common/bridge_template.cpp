@@ -62,6 +62,19 @@ BridgeConfig resolve(const TemplateValues& v) {
   return b;
 }
 
+}  // namespace
+
+std::string deck_thickness_warning(const BridgeConfig& b, Real dx, Real support) {
+  if (b.deck_thickness + dx >= support) return {};
+  return fmt::format(
+      "bridge.deck_thickness = {} m is thinner than the kernel support ({:.3g} m) less dx: the "
+      "water above and below the deck interacts through it; use dx <= {:.3g} m (h_over_dx as "
+      "now) or a thicker deck",
+      b.deck_thickness, support, b.deck_thickness / (support / dx - 1));
+}
+
+namespace {
+
 /// A TOML float that reads back to the same double (shortest round trip, always a float).
 std::string num(Real x) {
   std::string s = fmt::format("{}", x);

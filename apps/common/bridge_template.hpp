@@ -49,6 +49,11 @@ struct SectionRow {
 };
 std::vector<SectionRow> stoker_section(const BridgeConfig& b, Real x, Real t_end);
 
+/// A warning (empty if none) for a deck thinner than the kernel reaches across: the water
+/// particles above and below it, each dx/2 from its faces, are deck_thickness + dx apart, and
+/// closer than the support radius `support` [m] they interact through the solid deck.
+std::string deck_thickness_warning(const BridgeConfig& b, Real dx, Real support);
+
 /// The [bridge] template.
 const SceneTemplate& bridge_template();
 

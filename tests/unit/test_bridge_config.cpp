@@ -71,6 +71,27 @@ TEST_CASE("bridge template: a deck dipping into the tailwater splits the water a
   CHECK(water == Approx(30 + 11.5 * 0.25 - 3.0 * 0.1));  // the deck's volume is not water
 }
 
+TEST_CASE("bridge template: a deck thinner than the kernel reaches across is warned of",
+          "[config][bridge]") {
+  // The water particles nearest the deck sit dx/2 from its faces, so those above and below a
+  // deck of thickness t are t + dx apart; the cubic spline reaches 2h = 2.6 dx (h_over_dx 1.3).
+  const auto warning = [](const char* thickness, Real dx) {
+    const auto cfg =
+        apps::load_app_scene(kBridge, {std::string("bridge.deck_thickness=") + thickness,
+                                       "discretisation.dx=" + std::to_string(dx)});
+    return apps::deck_thickness_warning(apps::bridge_config(cfg), cfg.discretisation.dx,
+                                        2 * cfg.h());
+  };
+  CHECK(warning("0.3", 0.04).empty());  // the default: 0.34 m apart, support 0.104 m
+  CHECK(warning("0.3", 0.16).empty());  // 0.46 m against 0.416 m
+  CHECK(warning("0.1", 0.04).empty());  // 0.14 m against 0.104 m
+  // 0.18 m apart against a support of 0.208 m: the thin deck at dx = 8 cm lets the water through
+  const std::string w = warning("0.1", 0.08);
+  CHECK(w.find("bridge.deck_thickness = 0.1 m") != std::string::npos);
+  CHECK(w.find("dx <= 0.0625 m") != std::string::npos);  // t + dx = 2.6 dx at dx = t / 1.6
+  CHECK_FALSE(warning("0.3", 0.2).empty());              // 0.5 m against 0.52 m
+}
+
 TEST_CASE("bridge template: errors name the key and the allowed range", "[config][bridge]") {
   SECTION("opening height") {
     const auto e = error_of({"bridge.opening_height=-0.1"});
