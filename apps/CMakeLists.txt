@@ -35,7 +35,7 @@ add_dependencies(scour_sweep bridge_scour)  # it runs the bridge_scour next to i
 
 # convergence: a case over a ladder of particle spacings, cost against error, observed order and
 # GCI (docs/performance.md, "Cost and accuracy"); runs sph_run or bridge_scour next to it.
-add_executable(convergence convergence.cpp convergence/report.cpp)
+add_executable(convergence convergence.cpp convergence/plan.cpp convergence/report.cpp)
 target_link_libraries(convergence PRIVATE sph_apps sph::sph CLI11::CLI11 fmt::fmt)
 target_compile_options(convergence PRIVATE -Wall -Wextra $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 add_dependencies(convergence sph_run bridge_scour)

@@ -24,9 +24,7 @@ bad=$(grep -rn 'getenv' libsph)
 [ -z "$bad" ] || { echo "FAIL libsph reads the environment:"; echo "$bad"; fail=1; }
 
 # Files over the limit, with the length they may not exceed.
-declare -A allowed=(
-  [apps/convergence.cpp]=625
-)
+declare -A allowed=()  # empty since 2026-12-24: every file split
 while read -r n f; do
   [ "$f" = total ] && continue
   if [ "$n" -gt 600 ]; then
@@ -50,5 +48,5 @@ bad=$(grep -rln 'w\[c\] = std::max\|w\[k\] = std::max' apps | grep -v '^apps/com
 bad=$(grep -rln 'occupied\[' libsph apps | grep -v '^libsph/include/sph/diag/front.hpp$')
 [ -z "$bad" ] || { echo "FAIL a front detector outside sph/diag/front.hpp: $bad"; fail=1; }
 
-[ $fail -eq 0 ] && echo "ok structure: core free of physics, no apps/ or getenv in libsph, files within 600 lines (1 listed to split), one driver, one table printer, one front detector"
+[ $fail -eq 0 ] && echo "ok structure: core free of physics, no apps/ or getenv in libsph, files within 600 lines (none listed to split), one driver, one table printer, one front detector"
 exit $fail
