@@ -12,8 +12,9 @@
 // Each run is a subprocess of the app next to this executable, in its own folder OUT/dp_DP/ (or
 // OUT/knob_.../ with --knobs). Writes OUT/convergence.csv, OUT/knobs.csv, OUT/summary.json and
 // OUT/cost_accuracy.png (scripts/plot_convergence.py).
-// Exit codes: 0 done, 1 usage error (a bad --dx list), 2 scene- or reference-file error (nothing
-// written), 3 output-folder error, 4 a run failed (the others still run and are reported).
+// Exit codes: 0 done, 1 usage error (a bad --dx list), 2 scene- or reference-file error or a run
+// too large for the machine (nothing written), 3 output-folder error, 4 a run failed (the others
+// still run and are reported).
 #include <fmt/core.h>
 #include <omp.h>
 #include <unistd.h>

@@ -4,12 +4,13 @@
 //            [--set key=value ...] [--config FILE] [--convergence [--dx LIST]]
 // --scene is the old spelling of --config, --dp of the ladder --dx LIST. Each run folder keeps
 // its console output in run.log, DIR too. Exit codes: 0 success, 1 usage error (an unknown CASE
-// lists the cases), 2 scene-file error, 3 output-folder error, 4 run failure, 6 numerical
-// failure. The cases: docs/validation.md.
+// lists the cases), 2 scene-file error or a scene too large for the machine (nothing written), 3
+// output-folder error, 4 run failure, 6 numerical failure. The cases: docs/validation.md.
 #include <fmt/core.h>
 
 #include <CLI/CLI.hpp>
 #include <exception>
+#include <sph/scene/builder.hpp>
 #include <sph/scene/run.hpp>
 
 #include "common/command_line.hpp"
@@ -112,6 +113,10 @@ int main(int argc, char** argv) {
   std::vector<validate::Scene> scenes;
   try {
     scenes = c->scenes(opt);
+    // A scene too large for this machine is a scene error, before the output folder exists.
+    for (const validate::Scene& s : scenes)
+      sph::check_scene_fits(s.cfg, sph::estimated_particle_count(s.cfg),
+                            sph::available_memory_bytes());
   } catch (const sph::ConfigError& e) {
     fmt::print(stderr, "validate: error: {}\n", e.what());
     return sph::exit_code::scene;

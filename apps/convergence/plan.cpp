@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sph/scene/builder.hpp>
 #include <sph/scene/config.hpp>
 #include <sph/scene/run.hpp>
 #include <stdexcept>
@@ -34,9 +35,9 @@ using sweep::message_of;
 CaseDef make_case(const Options& opt) {
   CaseDef c;
   c.name = opt.case_name;
-  const std::string src = sph::apps::resource_dir().string();
   c.app = c.name == "dam_break" ? "sph_run" : "bridge_scour";
-  c.scene = opt.config.empty() ? src + "/configs/" + c.name + ".toml" : opt.config;
+  c.scene =
+      opt.config.empty() ? sph::apps::resource_path("configs/" + c.name + ".toml") : opt.config;
   std::vector<std::string> sets = opt.sets;
   if (opt.end_time > 0) sets.push_back("time.end=" + shortest(opt.end_time));
   const sph::SceneConfig cfg = sph::apps::load_app_scene(c.scene, sets);
@@ -59,7 +60,7 @@ CaseDef make_case(const Options& opt) {
       throw sph::ConfigError(cfg.source, "gravity.g",
                              "the dam_break case compares with an experiment under gravity: "
                              "g_y must be < 0 m/s^2");
-    const std::string data = src + "/tests/data/lethe_martin_moyce_n2eq2.txt";
+    const std::string data = sph::apps::resource_path("tests/data/lethe_martin_moyce_n2eq2.txt");
     try {
       c.experiment = convergence::read_front_reference(data);
     } catch (const std::runtime_error& e) {
@@ -118,7 +119,10 @@ std::vector<Run> make_runs(const CaseDef& c, const Options& opt, const std::vect
     sets.push_back("discretisation.dx=" + shortest(dp));
     sets.insert(sets.end(), extra.begin(), extra.end());
     try {
-      return sph::apps::load_app_scene(c.scene, sets);
+      sph::SceneConfig s = sph::apps::load_app_scene(c.scene, sets);
+      // Too large for this machine: an error of the study, before any run starts.
+      sph::check_scene_fits(s, sph::estimated_particle_count(s), sph::available_memory_bytes());
+      return s;
     } catch (const sph::ConfigError& e) {
       std::string what = message_of(e);
       const bool ladder = std::find(dps.begin(), dps.end(), dp) != dps.end();

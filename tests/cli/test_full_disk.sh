@@ -2,7 +2,7 @@
 # Failures that say what happened (issue 17, item 7):
 # - a scene too large for the machine (the dam break at dx = 1e-5 m) exits 2 (scene error) at
 #   once, with one line naming discretisation.dx, and writes nothing (no output folder); so do
-#   bridge_scour and scour_sweep with --dx 1e-5;
+#   bridge_scour, scour_sweep, validate and convergence with --dx 1e-5;
 # - a full disk (a 2 MB tmpfs as the output folder, filled with fallocate to leave a little room)
 #   exits 4 with one line naming the file and "No space left on device", leaves no *.tmp file
 #   anywhere, and run.json parses and says completed = false with the failure. The disk fills in
@@ -22,17 +22,21 @@ rc=$?
   { echo "FAIL too-large scene: not one line naming discretisation.dx:"; cat "$work/too_large.err"; fail=1; }
 [ ! -e "$out" ] || { echo "FAIL too-large scene: wrote $(find "$out" | head -5)"; fail=1; }
 [ "$fail" -eq 0 ] && echo "ok too-large scene: exit 2, nothing written: $(cat "$work/too_large.err")"
-# The same in the apps that build the bridge scene: bridge_scour and scour_sweep (each case's
-# scene checked before any case runs).
-for a in bridge_scour scour_sweep; do
-  out=$work/too_large_$a
-  rc=0; "$(dirname "$run")/$a" --dx 1e-5 -o "$out" -q > /dev/null 2> "$work/too_large_$a.err" || rc=$?
+# The same in the other apps: bridge_scour, scour_sweep (each case's scene checked before any
+# case runs), validate and convergence (each run of its ladder checked before any run starts).
+for a in bridge_scour scour_sweep "validate zech_dambreak" "convergence dam_break"; do
+  name=${a%% *}
+  out=$work/too_large_$name
+  dx=1e-5
+  [ "$name" = convergence ] && dx=0.02,0.01,1e-5
+  # shellcheck disable=SC2086  # the app and its case are two words
+  rc=0; "$(dirname "$run")"/$a --dx $dx -o "$out" -q > /dev/null 2> "$work/too_large_$name.err" || rc=$?
   [ "$rc" -eq 2 ] || { echo "FAIL $a too-large scene: exit code $rc, expected 2"; fail=1; }
-  [ "$(wc -l < "$work/too_large_$a.err")" -eq 1 ] && grep -q "discretisation.dx': 1e-05 m makes about .* particles, which need about .* GB" "$work/too_large_$a.err" ||
-    { echo "FAIL $a too-large scene: not one line naming discretisation.dx and the memory:"; cat "$work/too_large_$a.err"; fail=1; }
+  [ "$(wc -l < "$work/too_large_$name.err")" -eq 1 ] && grep -q "discretisation.dx': 1e-05 m makes about .* particles, which need about .* GB" "$work/too_large_$name.err" ||
+    { echo "FAIL $a too-large scene: not one line naming discretisation.dx and the memory:"; cat "$work/too_large_$name.err"; fail=1; }
   [ ! -e "$out" ] || { echo "FAIL $a too-large scene: wrote $(find "$out" | head -5)"; fail=1; }
 done
-[ "$fail" -eq 0 ] && echo "ok too-large scene in bridge_scour and scour_sweep: exit 2, nothing written"
+[ "$fail" -eq 0 ] && echo "ok too-large scene in bridge_scour, scour_sweep, validate and convergence: exit 2, nothing written"
 
 # --- the full disk ---
 disk=$work/disk
