@@ -138,6 +138,21 @@ def ensemble_lines(args, rows, members):
     return lines
 
 
+def wall_cell(s):
+    """The run's wall time [min]; a resumed run's summary.json has its last leg's only, so say
+    which leg, and a run beyond the last reporting time says where it ended."""
+    text = f"{s.get('wall_time_s', 0.0) / 60:.1f}"
+    notes = []
+    t0 = s.get("resumed_from_time_s") or 0.0
+    if t0 > 0:
+        notes.append(f"the leg from {t0:.1f} s after a resume, "
+                     f"{s.get('wall_time_per_simulated_second_s', 0.0):.0f} s per simulated s")
+    end = s.get("end_time_s")
+    if end is not None and end > float(REPORT[-1]) * (1 + 1e-9):
+        notes.append(f"to {end:g} s")
+    return text + (f" ({'; '.join(notes)})" if notes else "")
+
+
 def table(args, rows, members=1):
     base_rows = rows
     rows = member_rows(rows, members)
@@ -167,7 +182,7 @@ def table(args, rows, members=1):
                 f"{s.get('wall_time_per_simulated_second_s', 0.0):.0f}",
                 s.get("particles_removed", "")]
         out_csv.append(rec)
-        lines.append(f"| {change} | " + " | ".join(cells) + f" | {wall / 60:.1f} |")
+        lines.append(f"| {change} | " + " | ".join(cells) + f" | {wall_cell(s)} |")
     if members > 1:
         lines += ensemble_lines(args, base_rows, members)
     with open(os.path.join(args.out, "sensitivity.csv"), "w", newline="") as f:
