@@ -243,13 +243,21 @@ class CellGrid {
     });
   }
 
+  /// How far ahead in the Verlet list the gather prefetches (entries: about half a particle's).
+  static constexpr Index kPrefetchAhead = 16;
   /// Gathers the neighbours of i (as for_each_neighbor, same order) into batch b and calls
   /// f(b, n) for each full batch and once for the rest (n > 0). The candidate loop has no
   /// data-dependent branch: every candidate is written, and the fill count advances only for a
-  /// neighbour, so the physics loop that follows runs over neighbours only.
+  /// neighbour, so the physics loop that follows runs over neighbours only. From the Verlet
+  /// list it prefetches the position of the entry kPrefetchAhead on (into the next particle's
+  /// entries; the list is padded after each block) and, given `prefetch_base`, that entry's
+  /// record at prefetch_base + j * prefetch_stride (the caller's per-particle array): 7% more
+  /// particle-evaluations/s at 2 x 10^6 particles, 0-3% fewer at 2 x 10^4 (docs/performance.md).
   template <class F>
   SPH_INLINE void for_each_neighbor_batch(const std::vector<Vec<D>>& x, Index i,
-                                          NeighborBatch<D>& b, F&& f) const {
+                                          NeighborBatch<D>& b, F&& f,
+                                          const char* prefetch_base = nullptr,
+                                          std::size_t prefetch_stride = 0) const {
     static_assert(D == 2, "the batched gather is 2D");
     int n = 0;
     if (list_built_) {  // the Verlet list: its entries filtered at the support
@@ -261,6 +269,11 @@ class CellGrid {
         for (Index k = 0; k < end;) {
           const Index stop = std::min<Index>(end, k + (NeighborBatch<D>::capacity - n));
           for (; k < stop; ++k) {
+            {  // the entry kPrefetchAhead on (the next particle's past the end; padded)
+              const Index jn = J[k + kPrefetchAhead];
+              __builtin_prefetch(x.data() + jn);
+              if (prefetch_base) __builtin_prefetch(prefetch_base + jn * prefetch_stride);
+            }
             const Index j = J[k];
             const Real d0 = (Periodic ? x0 + S[k] : x0) - x[j][0], d1 = x1 - x[j][1];
             const Real r2 = d0 * d0 + d1 * d1;
@@ -398,6 +411,10 @@ class CellGrid {
         list_count_[i] = static_cast<Index>(len - before);
       }
       part.used = len;
+      // kPrefetchAhead valid entries after the block's last: the gather's prefetch reads them.
+      if (part.j.size() < len + kPrefetchAhead) part.grow(len + kPrefetchAhead, periodic_);
+      std::fill(part.j.begin() + static_cast<std::ptrdiff_t>(len),
+                part.j.begin() + static_cast<std::ptrdiff_t>(len + kPrefetchAhead), Index(0));
       // The block's buffer has its final size now: point each particle at its entries.
       std::size_t at = 0;
       for (Index i = lo; i < hi; ++i) {

@@ -235,7 +235,8 @@ void continuity_and_momentum(const CellGrid<D>& grid, Particles<D>& p, const K& 
         return EvolvingH ? scaled_grad_factor(W, r, (hi + hs[j]) * inv_2h) : W.grad_factor(r);
       };
       grid.for_each_neighbor_batch(
-          p.x, i, b, [&](const NeighborBatch<D>& nb, int count) SPH_INLINE {
+          p.x, i, b,
+          [&](const NeighborBatch<D>& nb, int count) SPH_INLINE {
             if (!fluid_i) {  // a dynamic wall only needs its density rate
               for (int k = 0; k < count; ++k) {
                 const Index j = nb.j[k];
@@ -325,7 +326,8 @@ void continuity_and_momentum(const CellGrid<D>& grid, Particles<D>& p, const K& 
             drho_d += dcoef * lane_sum(sd);
             ax += lane_sum(sx);
             ay += lane_sum(sy);
-          });
+          },
+          reinterpret_cast<const char*>(rec), sizeof(PairRecord));
       p.drho[i] = rhoi * drho_v + drho_d;
       if (fluid_i) {
         p.a[i][0] = with_gravity(ax, gx);
