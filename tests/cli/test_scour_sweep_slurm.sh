@@ -4,7 +4,7 @@
 #  1. the 2 x 2 sweep of test_scour_sweep.sh submitted by hand as a job array with
 #     scripts/scour_sweep.slurm (one task at a time: --array=0-3%1), the merge as a dependent job,
 #     sweep.csv checked;
-#  2. the time limit: a sweep over a further axis (the friction angle, 2 cases of about 65 s)
+#  2. the time limit: a sweep over a further axis (the friction angle, 2 cases of about 67 s)
 #     submitted with scripts/scour_sweep_submit.sh under a 1-minute limit with the warning signal
 #     (--signal=B:USR1@25: Slurm signals the task 5-35 s after it starts), then submitted again
 #     with a 10-minute limit until the merge succeeds; every case must have been interrupted and
@@ -194,9 +194,9 @@ ref_pid=$!
 pids+=($ref_pid)
 SECONDS=0
 done_ok=""
-# The first submission under a 1-minute limit (the cases, about 65 s each alone here with the
-# bridge's leapfrog, are signalled 5-35 s after they start, before they can finish on a machine up
-# to 1.8x faster); the next ones with the script's own --signal and a 10-minute limit, so they
+# The first submission under a 1-minute limit (the cases, 67 s each on one thread beside two
+# other jobs here with the bridge's leapfrog, 99 s with the earlier symplectic default, are
+# signalled 5-35 s after they start, before they can finish on a machine up to 1.8x faster); the next ones with the script's own --signal and a 10-minute limit, so they
 # finish.
 for round in 1 2 3; do
   limit=(--time=10)
