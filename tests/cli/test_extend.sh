@@ -4,7 +4,8 @@
 # timeseries.csv, the final checkpoint, run.json without its volatile keys), although the first
 # run's last step was shortened to land on 0.05 s: its final checkpoint holds the state before
 # that step. Also with the leapfrog, with a [checkpoint] interval whose multiple is the end time,
-# and resumed a second time to the same end time (which changes nothing).
+# and resumed a second time to the same end time (which changes nothing). A resumed leg's progress
+# lines give the run's share done (from t = 0), not the leg's.
 source "$(dirname "$0")/sph_run_test.sh"
 
 same_record() {  # run.json of two runs without the keys that differ between identical runs
@@ -54,7 +55,25 @@ case_() {  # name, --set ...
   echo "ok $name: 0.05 s + --resume --end-time 0.1 = 0.1 s, byte-identical ($n files and run.json)"
 }
 
+progress_share() {  # the extension's progress lines say at least 50% (it starts at 0.05 of 0.1 s)
+  local d="$work/progress" log="$work/progress.log"
+  "$run" "$src/configs/dam_break.toml" --set discretisation.dx=0.02 --end-time 0.05 -o "$d" -q > "$log" 2>&1 ||
+    { echo "FAIL progress: 0.05 s run"; fail=1; return; }
+  "$run" "$src/configs/dam_break.toml" --set discretisation.dx=0.02 --set time.progress_interval=1e-6 \
+    --end-time 0.1 --resume "$d" > "$log" 2>&1 || { echo "FAIL progress: extension"; fail=1; return; }
+  local shares
+  shares=$(sed -nE 's/.* s of 0\.1000 s \( *([0-9.]+)%\).*/\1/p' "$log")
+  [ -n "$shares" ] || { echo "FAIL progress: no progress line"; cat "$log"; fail=1; return; }
+  if echo "$shares" | awk '$1 < 50 || $1 > 100 { bad = 1 } END { exit !bad }'; then
+    echo "FAIL progress: a resumed leg's share done outside 50-100%: $(echo "$shares" | head -3 | tr '\n' ' ')"
+    fail=1
+  else
+    echo "ok progress: the resumed leg's $(echo "$shares" | wc -l) progress lines say $(echo "$shares" | head -1)% ... $(echo "$shares" | tail -1)%"
+  fi
+}
+
 case_ water --set time.output_interval=0.02
 case_ leapfrog --set time.output_interval=0.02 --set numerics.integrator='"leapfrog"'
 repeat=1 case_ checkpoint_at_end --set time.output_interval=0.025 --set checkpoint.interval=0.025
+progress_share
 exit $fail

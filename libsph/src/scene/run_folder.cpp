@@ -221,11 +221,14 @@ void ProgressLine::update(const StepState& s) {
   if (std::chrono::duration<double>(now - last_).count() < interval_) return;
   last_ = now;
   const double el = std::chrono::duration<double>(now - t0_).count();
+  // The share done is the run's (from t = 0, whatever leg this is); the ETA extrapolates this
+  // leg's rate, so a resumed run neither shows 0% at 12 s nor counts the legs before it.
   const double frac = (s.time - t_start_) / (t_end_ - t_start_);
+  const double done = t_end_ > 0 ? s.time / t_end_ : frac;
   fmt::print(stderr,
              "  {}t = {:.4f} s of {:.4f} s ({:4.1f}%)  step {}  dt = {:.2e} s ({})  {:.0f} "
              "steps/s  {}ETA {}\n",
-             label_, s.time, t_end_, 100 * frac, s.step, s.dt, to_string(s.limit),
+             label_, s.time, t_end_, 100 * done, s.step, s.dt, to_string(s.limit),
              (s.step - step0_) / el, wall_time_ ? "wall " + format_duration(el) + "  " : "",
              format_duration(el * (1 - frac) / std::max(frac, 1e-9)));
 }

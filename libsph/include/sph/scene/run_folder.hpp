@@ -139,9 +139,10 @@ class RunFolder {
   Removals removals_;
 };
 
-/// A progress line on stderr every `interval` seconds of wall time: simulated time, share done,
-/// step, dt and its limit, steps per second, the wall time so far (if `wall_time`) and the
-/// estimated time left. `label` starts the line.
+/// A progress line on stderr every `interval` seconds of wall time: simulated time, the run's
+/// share done (of the time from 0 to `t_end`, also after a resume), step, dt and its limit, steps
+/// per second, the wall time so far (if `wall_time`) and the estimated time left (from this leg's
+/// rate). `label` starts the line.
 class ProgressLine {
  public:
   ProgressLine(Real t_start, Real t_end, double interval, bool enabled, std::string label = "",
