@@ -72,4 +72,4 @@ add_test(NAME "cli: every app: --version, --help (common flags, exit codes), bad
     ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/common_flags ${PROJECT_VERSION})
 set_tests_properties("cli: every app: --version, --help (common flags, exit codes), bad flag; run.log, run.json provenance"
   PROPERTIES LABELS cli ENVIRONMENT OMP_NUM_THREADS=1 TIMEOUT 120)
-sph_run_test(test_probes "cli: [[probes]] read the hydrostatic tank's pressure within 1% (floor within h / H), probes.csv with units, resumed byte for byte")
+sph_run_test(test_probes "cli: [[probes]] read the hydrostatic tank's pressure within 1% (the linear floor probe too; the mean floor within h / H), probes.csv with units, resumed byte for byte")

@@ -2,7 +2,8 @@
 # [[probes]]: configs/hydrostatic.toml's probes read the settling tank's pressure, averaged over
 # its last 0.5 s, within 1% of rho0 g (H - y) inside the water; the floor probe reads the fluid
 # above the wall, whose kernel-weighted mean height lies below h, so it reads at most rho0 g h
-# low (h / H = 3.25% at dx = 1 cm, h = 1.3 dx, H = 0.4 m); probes.csv has its units and one row per
+# low (h / H = 3.25% at dx = 1 cm, h = 1.3 dx, H = 0.4 m), and the linear floor probe
+# (interpolation = "linear") extrapolates to the wall within 1%; probes.csv has its units and one row per
 # point and sample, and a run stopped by --max-steps and resumed writes the same probes.csv.
 #   test_probes.sh SPH_RUN SOURCE_DIR WORK
 set -eu
@@ -20,7 +21,7 @@ want = ["time_s", "probe", "point", "x_m", "y_m", "p_Pa", "vx_m_per_s", "vy_m_pe
 assert list(rows[0].keys()) == want, rows[0].keys()
 times = sorted({float(r["time_s"]) for r in rows})
 assert len(times) == 21 and abs(times[-1] - 1.0) < 1e-9, times  # every 0.05 s from 0 to 1 s
-assert len(rows) == 21 * 7, len(rows)                           # 6 + 1 points per sample
+assert len(rows) == 21 * 8, len(rows)                           # 6 + 1 + 1 points per sample
 rho0, g, H = 1000.0, 9.81, 0.4
 # The mean over the last 0.5 s, as a pressure gauge's record is read: the tank still rings with
 # its acoustic mode (+-1.5% at 1 s under this scene's light artificial viscosity).
@@ -38,11 +39,12 @@ for (probe, point), rs in sorted(late.items()):
     print(f"  {probe}[{point}] y = {y:.3f} m: mean p over {len(rs)} samples {p:.1f} Pa, "
           f"rho0 g (H - y) = {exact:.1f} Pa, error {100 * err:.2f}%, kernel sum {rs[-1]['kernel_sum']}")
     assert err < tol, (probe, point, p, exact)
-    if probe == "column":
+    if probe != "floor":
         worst = max(worst, err)
+    if probe == "column":
         assert all(abs(float(r["kernel_sum"]) - 1) < 0.05 and abs(float(r["vy_m_per_s"])) < 0.05
                    for r in rs), rs
-print(f"probes: worst column error {100 * worst:.2f}% (< 1%)")
+print(f"probes: worst error of the column and the linear floor probe {100 * worst:.2f}% (< 1%)")
 PY
 # Stopped after 500 steps and resumed: the same file, byte for byte.
 "$sph_run" "$scene" --output "$work/split" --threads 1 -q --max-steps 500 > "$work/split.log" 2>&1 &&

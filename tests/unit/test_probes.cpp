@@ -1,7 +1,8 @@
 // Probes (diag/probes.hpp): the Shepard-normalised kernel interpolation over fluid particles, on
 // a lattice with known fields: constants exactly, a linear field exactly at a point of the
 // lattice's symmetry and to second order elsewhere, half the kernel sum at a wall, nothing in air;
-// and the [[probes]] keys of a scene file.
+// the linear (moving least squares) interpolation exact for a linear field everywhere, a wall
+// included; and the [[probes]] keys of a scene file.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <sph/diag/probes.hpp>
@@ -69,6 +70,54 @@ TEST_CASE("a probe interpolates the fluid's fields with the kernel, Shepard-norm
   CHECK(std::isnan(a.p));
 }
 
+TEST_CASE("a linear probe is exact for linear fields, inside the fluid and on a wall", "[probes]") {
+  const Lattice L;
+  const CubicSpline<2> W(1.3 * L.dx);
+  const std::vector<Vec2> points = {Vec2(0.513, 0.487), Vec2(0.5, 0.0), Vec2(0.0071, 0.0033),
+                                    Vec2(0.5, 1.5)};
+  const ProbeBins bins(L.p, points, W.support());
+  const auto exact_p = [](const Vec2& x) { return 1000 + 200 * x[0] - 500 * x[1]; };
+  for (const Vec2& x : {points[0], points[1]}) {
+    const ProbeValue q = probe_value(L.p, W, bins, x, ProbeInterpolation::linear);
+    CAPTURE(x.transpose());
+    // Exact up to round-off of the fit (1e-12 of the 1000 Pa level).
+    CHECK(q.p == Approx(exact_p(x)).epsilon(1e-12));
+    CHECK(q.v[0] == Approx(1 + 2 * x[1]).epsilon(1e-12));
+    CHECK(q.v[1] == Approx(-3 * x[0]).epsilon(1e-12));
+    CHECK(q.kernel_sum == Approx(probe_value(L.p, W, bins, x).kernel_sum).epsilon(1e-15));
+  }
+  // On the wall the Shepard value is about rho g h low in hydrostatics; here the linear one is
+  // exact where Shepard misses by a sizeable part of the change over a support.
+  const ProbeValue s = probe_value(L.p, W, bins, points[1]);
+  CHECK(exact_p(points[1]) - s.p > 0.1 * 500 * W.support());
+  // In the corner between the wall and the lattice's left edge (x < dx/2) there are still enough
+  // neighbours on two sides: the fit holds.
+  const ProbeValue c = probe_value(L.p, W, bins, points[2], ProbeInterpolation::linear);
+  CHECK(c.p == Approx(exact_p(points[2])).epsilon(1e-12));
+  // In air: nothing to fit, no value.
+  const ProbeValue a = probe_value(L.p, W, bins, points[3], ProbeInterpolation::linear);
+  CHECK(a.neighbours == 0);
+  CHECK(std::isnan(a.p));
+}
+
+TEST_CASE("a linear probe reached by a single row of fluid falls back to Shepard", "[probes]") {
+  // One horizontal row of particles: the offsets do not span y, the fit is singular.
+  Particles<2> p;
+  const Real dx = 0.02;
+  for (int i = 0; i < 20; ++i) {
+    p.push_back(Vec2((i + 0.5) * dx, 0.1), Vec2(1, 0), 1000, 1000 * dx * dx, 0, Kind::fluid, 0);
+    p.p.back() = 100.0 * i;
+  }
+  const CubicSpline<2> W(1.3 * dx);
+  const std::vector<Vec2> points = {Vec2(0.2, 0.11)};
+  const ProbeBins bins(p, points, W.support());
+  const ProbeValue lin = probe_value(p, W, bins, points[0], ProbeInterpolation::linear);
+  const ProbeValue she = probe_value(p, W, bins, points[0]);
+  REQUIRE(she.neighbours >= 6);
+  CHECK(lin.p == she.p);
+  CHECK(lin.v == she.v);
+}
+
 TEST_CASE("[[probes]]: a point or a line of points, named, inside the domain", "[probes][config]") {
   const std::string base = test::kMinimal;  // domain [0, 2] x [0, 1] m
   const auto cfg = parse_scene_config(base + R"(
@@ -80,12 +129,15 @@ start = [0.1, 0.3]
 end = [0.5, 0.3]
 count = 5
 interval = 0.1
+interpolation = "linear"
 )",
                                       "probes");
   REQUIRE(cfg.probes.size() == 2);
   CHECK(cfg.probes[0].name == "probe_0");
   CHECK(cfg.probes[0].point(0) == Vec2(0.2, 0.2));
   CHECK(cfg.probes[0].interval == 0.01);
+  CHECK(cfg.probes[0].interpolation == "shepard");
+  CHECK(cfg.probes[1].interpolation == "linear");
   CHECK(cfg.probes[1].point(2).isApprox(Vec2(0.3, 0.3)));
   CHECK(cfg.probes[1].point(4) == Vec2(0.5, 0.3));
   const auto bad = [&](const std::string& t) { return parse_scene_config(base + t, "probes"); };
@@ -101,4 +153,6 @@ interval = 0.1
       Catch::Contains("unique"));
   CHECK_THROWS_WITH(bad("[[probes]]\nstart = [0.2, 0.2]\ninterval = 0\n"),
                     Catch::Contains("probes[0].interval"));
+  CHECK_THROWS_WITH(bad("[[probes]]\nstart = [0.2, 0.2]\ninterpolation = \"mls\"\n"),
+                    Catch::Contains("probes[0].interpolation") && Catch::Contains("linear"));
 }

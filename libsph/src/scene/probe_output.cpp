@@ -45,9 +45,11 @@ void ProbeOutput::record(Real t, const Particles<2>& p) {
     for (std::size_t k = 0; k < probes_.size(); at += probes_[k].count, ++k) {
       if (!due(k)) continue;
       const ProbeConfig& pr = probes_[k];
+      const ProbeInterpolation method =
+          pr.interpolation == "linear" ? ProbeInterpolation::linear : ProbeInterpolation::shepard;
       for (int i = 0; i < pr.count; ++i) {
         const Vec2& x = points_[at + i];
-        const ProbeValue q = probe_value(p, W, bins, x);
+        const ProbeValue q = probe_value(p, W, bins, x, method);
         const bool wet = q.neighbours > 0;
         csv_->row_text(
             {fmt::format("{:.9g}", t), pr.name, fmt::format("{}", i), fmt::format("{:.6g}", x[0]),

@@ -172,6 +172,13 @@ std::vector<KeySpec> shape_keys() {
        .meaning = "simulated time between samples: a row at the first step at or after each "
                   "multiple from time.start",
        .store = to(&ProbeConfig::interval)},
+      {.table = "probes",
+       .name = "interpolation",
+       .type = K::choice,
+       .choices = {"shepard", "linear"},
+       .meaning = "the kernel-weighted mean of the fluid neighbours, or a first-order moving least "
+                  "squares fit (exact for linear fields, also on a wall: use it for wall pressure)",
+       .store = to(&ProbeConfig::interpolation)},
   };
 }
 

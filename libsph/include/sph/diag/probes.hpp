@@ -6,6 +6,13 @@
 /// for impact loads). The denominator, the kernel sum, is written with the values: 1 inside the
 /// fluid, about 0.5 on a flat wall or a free surface, 0 in air (no fluid within the support:
 /// the values are NaN).
+///
+/// Shepard's value is the fluid's mean over the support, centred on the neighbours' weighted mean
+/// position: on a wall that centre lies about h inside the fluid, so a wall probe in hydrostatic
+/// water reads about rho g h low. The `linear` interpolation (a first-order moving least squares,
+/// e.g. Dilts 1999) fits q(x_j) ~ a + b . (x_j - x) with the same weights and returns a: exact for
+/// linear fields also at a wall or the surface, where it extrapolates from one side.
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -14,6 +21,10 @@
 #include <vector>
 
 namespace sph {
+
+/// How a probe weighs its neighbours: the Shepard-normalised kernel sum (a weighted mean) or the
+/// first-order moving least squares fit (exact for linear fields, also one-sided).
+enum class ProbeInterpolation { shepard, linear };
 
 /// One probe sample: pressure [Pa], velocity [m/s], kernel sum [-], fluid neighbours [-].
 struct ProbeValue {
@@ -67,29 +78,46 @@ class ProbeBins {
   std::vector<std::pair<long, Index>> keyed_;  // (cell, particle), sorted
 };
 
-/// The probe value at x from the fluid particles the bins hold, with kernel W.
+/// The probe value at x from the fluid particles the bins hold, with kernel W. `linear` falls
+/// back to Shepard where the neighbours do not span the plane (fewer than 6, or the scaled moment
+/// matrix's smallest eigenvalue below 1e-3 of its largest: a point at a corner of the fluid or
+/// reached by a single row).
 template <class K>
-ProbeValue probe_value(const Particles<2>& p, const K& W, const ProbeBins& bins, const Vec2& x) {
+ProbeValue probe_value(const Particles<2>& p, const K& W, const ProbeBins& bins, const Vec2& x,
+                       ProbeInterpolation method = ProbeInterpolation::shepard) {
   const Real support2 = W.support() * W.support();
-  Real sum = 0, sp = 0;
-  Vec2 sv = Vec2::Zero();
+  const Real inv_s = 1 / W.support();
+  // Moments of the weights in the offsets d = (x_j - x) / support, and of the fields: row 0 of rhs
+  // is sum w q, rows 1-2 sum w q d, for q = p, vx, vy (columns).
+  Eigen::Matrix3d M = Eigen::Matrix3d::Zero(), rhs = Eigen::Matrix3d::Zero();
   int n = 0;
   bins.for_near(x, [&](Index j) {
-    const Real r2 = (x - p.x[j]).squaredNorm();
+    const Vec2 d = p.x[j] - x;
+    const Real r2 = d.squaredNorm();
     if (r2 >= support2) return;
     const Real w = p.m[j] / p.rho[j] * W.w(std::sqrt(r2));
-    sum += w;
-    sp += w * p.p[j];
-    sv += w * p.v[j];
+    const Eigen::Vector3d b(1, d[0] * inv_s, d[1] * inv_s);
+    const Eigen::Vector3d q(p.p[j], p.v[j][0], p.v[j][1]);
+    M.noalias() += w * b * b.transpose();
+    rhs.noalias() += w * b * q.transpose();
     ++n;
   });
   ProbeValue out;
-  out.kernel_sum = sum;
+  out.kernel_sum = M(0, 0);
   out.neighbours = n;
-  if (sum > 0) {
-    out.p = sp / sum;
-    out.v = sv / sum;
+  if (!(M(0, 0) > 0)) return out;
+  if (method == ProbeInterpolation::linear && n >= 6) {
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(M / M(0, 0), Eigen::EigenvaluesOnly);
+    const Eigen::Vector3d ev = eig.eigenvalues();  // ascending
+    if (ev[0] > 1e-3 * ev[2]) {
+      const Eigen::Matrix3d coef = M.ldlt().solve(rhs);  // row 0: the values at x
+      out.p = coef(0, 0);
+      out.v = Vec2(coef(0, 1), coef(0, 2));
+      return out;
+    }
   }
+  out.p = rhs(0, 0) / M(0, 0);
+  out.v = Vec2(rhs(0, 1), rhs(0, 2)) / M(0, 0);
   return out;
 }
 

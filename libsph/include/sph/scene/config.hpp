@@ -156,6 +156,7 @@ struct ProbeConfig {
       std::numeric_limits<Real>::quiet_NaN());  ///< [m] the line's other end; unset: `start`
   int count = 1;                                ///< [-] points on the line, [1, 10000]
   Real interval = 0.01;                         ///< [s] between samples, > 0
+  std::string interpolation = "shepard";        ///< "shepard" or "linear" (diag/probes.hpp)
   /// The k-th point of the line.
   Vec2 point(int k) const {
     return count == 1 ? start : Vec2(start + (end - start) * (Real(k) / Real(count - 1)));
