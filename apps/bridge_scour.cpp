@@ -542,7 +542,7 @@ int main(int argc, char** argv) {
                              "configs/bridge_scour.toml)");
     sph::apps::add_deck_probes(cfg, bridge, opt.sample);
     // A scene too large for this machine is a scene error, before the output folder exists.
-    sph::check_scene_fits(cfg, sph::estimated_particle_count(cfg), sph::available_memory_bytes());
+    sph::check_scene_fits(cfg);
     for (const std::string& ph : {bridge.water_phase, bridge.sediment_phase})
       if (cfg.phase_index(ph) < 0)
         throw sph::ConfigError(

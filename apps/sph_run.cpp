@@ -135,7 +135,7 @@ int main(int argc, char** argv) {
   try {
     cfg = sph::apps::load_app_scene(scene, sets);
     // A scene too large for this machine is a scene error, before the output folder exists.
-    sph::check_scene_fits(cfg, sph::estimated_particle_count(cfg), sph::available_memory_bytes());
+    sph::check_scene_fits(cfg);
   } catch (const sph::ConfigError& e) {
     fmt::print(stderr, "sph_run: error: {}\n", e.what());
     return ec::scene;

@@ -114,9 +114,7 @@ int main(int argc, char** argv) {
   try {
     scenes = c->scenes(opt);
     // A scene too large for this machine is a scene error, before the output folder exists.
-    for (const validate::Scene& s : scenes)
-      sph::check_scene_fits(s.cfg, sph::estimated_particle_count(s.cfg),
-                            sph::available_memory_bytes());
+    for (const validate::Scene& s : scenes) sph::check_scene_fits(s.cfg);
   } catch (const sph::ConfigError& e) {
     fmt::print(stderr, "validate: error: {}\n", e.what());
     return sph::exit_code::scene;

@@ -121,7 +121,7 @@ std::vector<Run> make_runs(const CaseDef& c, const Options& opt, const std::vect
     try {
       sph::SceneConfig s = sph::apps::load_app_scene(c.scene, sets);
       // Too large for this machine: an error of the study, before any run starts.
-      sph::check_scene_fits(s, sph::estimated_particle_count(s), sph::available_memory_bytes());
+      sph::check_scene_fits(s);
       return s;
     } catch (const sph::ConfigError& e) {
       std::string what = message_of(e);

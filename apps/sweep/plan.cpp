@@ -155,9 +155,7 @@ Plan make_plan(const std::string& config, int ensemble, const std::vector<std::s
       k.sets.push_back(s);
     const sph::SceneConfig scene = load_case_scene(plan, k);
     // Too large for this machine: an error of the sweep, before any case runs.
-    if (check_fits)
-      sph::check_scene_fits(scene, sph::estimated_particle_count(scene),
-                            sph::available_memory_bytes());
+    if (check_fits) sph::check_scene_fits(scene);
     k.config_hash = fnv1a(scene.resolved_json);
     k.end_time = scene.time.end;
     k.extend_hash = fnv1a(scene.physics_json);  // what a --resume may not change

@@ -174,6 +174,10 @@ void check_scene_fits(const SceneConfig& cfg, double particles, double available
   throw ConfigError(cfg.source, "discretisation.dx", text);
 }
 
+void check_scene_fits(const SceneConfig& cfg) {
+  check_scene_fits(cfg, estimated_particle_count(cfg), available_memory_bytes());
+}
+
 void fill_particles(const SceneConfig& cfg, const Model<2>& model, Particles<2>& p) {
   std::vector<FluidBlock> blocks;
   for (const auto& b : cfg.blocks) {

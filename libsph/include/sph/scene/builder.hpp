@@ -33,6 +33,10 @@ double available_memory_bytes();
 /// Simulation's scene constructor calls it first).
 void check_scene_fits(const SceneConfig& cfg, double particles, double available);
 
+/// The same for this machine: the scene's estimated_particle_count against
+/// available_memory_bytes(), the check every app makes before it writes anything.
+void check_scene_fits(const SceneConfig& cfg);
+
 /// The options a validated scene describes (domain, [neighbors], [numerics] step and solve
 /// control, [[gates]], its physics_json as the checkpoint identity).
 SimulationOptions<2> simulation_options(const SceneConfig& cfg);

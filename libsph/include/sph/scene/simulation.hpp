@@ -251,7 +251,7 @@ class Simulation {
   /// A scene too large for this machine's memory fails here, before the grid or a particle is
   /// allocated (check_scene_fits: the particle count and the memory it would need).
   static const SceneConfig& checked_size(const SceneConfig& cfg) {
-    check_scene_fits(cfg, estimated_particle_count(cfg), available_memory_bytes());
+    check_scene_fits(cfg);
     return cfg;
   }
   /// The scene's kernel must be K (its h is checked against the model's by the constructor).
