@@ -80,8 +80,8 @@ class ProbeBins {
 
 /// The probe value at x from the fluid particles the bins hold, with kernel W. `linear` falls
 /// back to Shepard where the neighbours do not span the plane (fewer than 6, or the scaled moment
-/// matrix's smallest eigenvalue below 1e-3 of its largest: a point at a corner of the fluid or
-/// reached by a single row).
+/// matrix's smallest eigenvalue below 1e-3 of its largest: e.g. a point that a single row of
+/// particles reaches; a corner of the fluid still has neighbours on two sides and is fitted).
 template <class K>
 ProbeValue probe_value(const Particles<2>& p, const K& W, const ProbeBins& bins, const Vec2& x,
                        ProbeInterpolation method = ProbeInterpolation::shepard) {
