@@ -1,9 +1,10 @@
 // The run driver (sph/scene/driver.hpp): observers sampled at exact times, told of each snapshot,
 // ending a run early; a run stopped by --max-steps and resumed gives its observers the same
 // samples, bit for bit, as the uninterrupted run, and so does a finished run extended to a later
-// end time.
+// end time; a stop raised on a step that lands on a sample time keeps that sample.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <sph/kernels/kernels.hpp>
 #include <sph/scene/driver.hpp>
@@ -150,6 +151,55 @@ TEST_CASE("driver: stopped by max_steps and resumed, observers continue bit for 
   REQUIRE(resumed.times.size() == straight.times.size());
   CHECK(resumed.times == straight.times);
   CHECK(resumed.speed_sums == straight.speed_sums);  // the same states, bit for bit
+}
+
+// A stop requested during the step that lands on a sample time (a signal arriving then) must
+// come after that sample: the resumed run's next sample lies after the checkpoint's time, so a
+// sample skipped at the stop would be lost for good (found once in 212 suite runs; here forced).
+TEST_CASE("driver: a stop on a step that lands on a sample time keeps that sample", "[driver]") {
+  const auto cfg = parse_scene_config(column, "column");
+  const CubicSpline<2> W(cfg.h());
+  DriveOptions opt;
+  opt.progress = false;
+  opt.sample_interval = 0.01;
+  Recorder straight, resumed;
+  {
+    Sim sim(cfg, W);
+    opt.output_dir = fresh_dir("stop_straight");
+    drive(sim, cfg, opt, {straight.observer()});
+  }
+  REQUIRE(straight.times.size() == 11);  // 0, 0.01, ..., 0.1
+  volatile std::sig_atomic_t stop = 0;
+  opt.output_dir = fresh_dir("stop_on_sample");
+  Real stopped_at = -1;
+  {
+    Sim sim(cfg, W);
+    opt.stop = &stop;
+    // Raised after the step that reaches t = 0.03 s and before the driver samples it.
+    opt.after_step = [&](Particles<2>&, long) {
+      if (!stop && std::abs(sim.time() - 0.03) < 1e-12) {
+        stop = 1;
+        stopped_at = sim.time();
+      }
+    };
+    const RunSummary s = drive(sim, cfg, opt, {resumed.observer()});
+    REQUIRE(s.stopped);
+    REQUIRE(std::abs(stopped_at - 0.03) < 1e-12);
+    CHECK(std::abs(s.end_time - 0.03) < 1e-12);
+    // The stopped run has the sample of the step it stopped on.
+    REQUIRE(resumed.times.size() == 4);
+    CHECK(std::abs(resumed.times.back() - 0.03) < 1e-12);
+  }
+  resumed = Recorder{};  // the checkpoint brings the samples back
+  {
+    Sim sim(cfg, W);
+    opt.stop = nullptr;
+    opt.after_step = nullptr;
+    opt.resume = true;
+    drive(sim, cfg, opt, {resumed.observer()});
+  }
+  CHECK(resumed.times == straight.times);
+  CHECK(resumed.speed_sums == straight.speed_sums);
 }
 
 TEST_CASE("driver: a finished run extended to a later end time is the longer run, bit for bit",
