@@ -96,20 +96,26 @@ sum0=$(md5sum < "$out/case_0_hb0.3_rho1800/status.json")
 sum2=$(md5sum < "$out/case_2_hb0.3_rho2000/status.json")
 
 # A rerun killed partway: cases 1 and 3 are gone; the rerun (one at a time) is killed as soon as
-# case 1 is done, while case 3 runs.
-rm -rf "$out/case_1_hb0.5_rho1800" "$out/case_3_hb0.5_rho2000"
-"$app" --config "$work/sweep.toml" --output "$out" --jobs 1 --threads-per-case 1 \
-  > "$work/run2.log" 2>&1 &
-pid=$!
-for _ in $(seq 600); do
-  [ -e "$out/case_1_hb0.5_rho1800/status.json" ] && break
-  sleep 0.1
+# case 1 is done, while case 3 runs. Case 3 takes about 1 s: on a loaded machine the poll can
+# miss that window, so the set-up is tried up to three times (what is tested is the rerun after
+# a kill that did cut case 3 short).
+for attempt in 1 2 3; do
+  rm -rf "$out/case_1_hb0.5_rho1800" "$out/case_3_hb0.5_rho2000" "$out/case_3_hb0.5_rho2000.partial"
+  "$app" --config "$work/sweep.toml" --output "$out" --jobs 1 --threads-per-case 1 \
+    > "$work/run2.log" 2>&1 &
+  pid=$!
+  for _ in $(seq 600); do
+    [ -e "$out/case_1_hb0.5_rho1800/status.json" ] && break
+    sleep 0.1
+  done
+  kill "$pid"
+  wait "$pid" || true
+  [ -e "$out/case_3_hb0.5_rho2000" ] || break
+  echo "attempt $attempt: case 3 finished before the kill (a loaded machine); again"
 done
-kill "$pid"
-wait "$pid" || true
 cat "$work/run2.log"
 test -s "$out/case_1_hb0.5_rho1800/status.json" || fail "case 1 did not finish"
-[ ! -e "$out/case_3_hb0.5_rho2000" ] || fail "case 3 finished before the kill"
+[ ! -e "$out/case_3_hb0.5_rho2000" ] || fail "case 3 finished before the kill, three times"
 [ -d "$out/case_3_hb0.5_rho2000.partial" ] || fail "case 3 had not started: nothing cut short"
 sleep 0.5
 # The killed sweep's bridge_scour died with it (no process still writes into case 3's folder).
