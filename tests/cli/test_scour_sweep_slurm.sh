@@ -196,8 +196,8 @@ SECONDS=0
 done_ok=""
 # The first submission under a 1-minute limit (the cases, 67 s each on one thread beside two
 # other jobs here with the bridge's leapfrog, 99 s with the earlier symplectic default, are
-# signalled 5-35 s after they start, before they can finish on a machine up to 1.8x faster); the next ones with the script's own --signal and a 10-minute limit, so they
-# finish.
+# signalled 5-35 s after they start, before they can finish on a machine up to 1.8x faster);
+# the next ones with the script's own --signal and a 10-minute limit, so they finish.
 for round in 1 2 3; do
   limit=(--time=10)
   [ "$round" -eq 1 ] && limit=(--time=1 --signal=B:USR1@25)
