@@ -35,6 +35,7 @@
 
 #include "bridge/diagnostics.hpp"
 #include "bridge/report_grid.hpp"
+#include "bridge/scour_table.hpp"
 #include "common/bridge_template.hpp"
 #include "common/command_line.hpp"
 #include "common/json.hpp"
@@ -377,6 +378,7 @@ int run(const sph::SceneConfig& cfg, const Options& opt, const K& kernel) {
       .set("end_time_s", sim.time())
       .set("steps", sim.steps())
       .set("wall_time_s", wall)
+      .set("wall_time_total_s", run.wall_time_before + wall)  // NaN (null): an old checkpoint's
       .set("threads", omp_get_max_threads())
       .set("wall_time_per_simulated_second_s", per_sim_s)
       .set("resumed_from_time_s", run.resumed_from >= 0 ? run.start_time : 0.0)
@@ -448,27 +450,13 @@ int run(const sph::SceneConfig& cfg, const Options& opt, const K& kernel) {
       "bridge_scour: {} particles (dx = {} m), {} steps to t = {:.3g} s in {}{} ({:.3g} s "
       "of wall time per simulated second)\n",
       n0, dx, sim.steps(), sim.time(), sph::format_duration(wall),
-      run.resumed_from >= 0 ? fmt::format(" since the resume at t = {:.3g} s", run.start_time)
-                            : std::string(),
+      run.resumed_from < 0 ? std::string()
+      : std::isfinite(run.wall_time_before)
+          ? fmt::format(" since the resume at t = {:.3g} s, {} in all", run.start_time,
+                        sph::format_duration(run.wall_time_before + wall))
+          : fmt::format(" since the resume at t = {:.3g} s", run.start_time),
       per_sim_s);
-  fmt::print(
-      "  scour depth [cm] under the deck (x = {:g} ... {:g} m, the paper's measure) and in the "
-      "window ({:g} ... {:g} m); means over the {:g} s before t\n",
-      deck_x.from, deck_x.to, win.from, win.to, kMeanWindow);
-  fmt::print("  {:>7}  {:>8} {:>8} {:>8}  {:>8} {:>8} {:>8}  {:>6}\n", "", "deck:max", "mean",
-             "mean bed", "win:max", "mean", "mean bed", "paper");
-  const Real paper[] = {0.9, 3.0, 3.8, 3.8, 3.9};
-  const auto row = [&](const std::string& t, const bridge::ReportScour& x, const std::string& ref) {
-    fmt::print("  {:>7}  {:>8.2f} {:>8.2f} {:>8.2f}  {:>8.2f} {:>8.2f} {:>8.2f}  {:>6}\n", t,
-               100 * x.deck_max, 100 * x.deck_mean, 100 * x.deck_profile, 100 * x.window_max,
-               100 * x.window_mean, 100 * x.window_profile, ref);
-  };
-  for (std::size_t r = 0; r < paper_reports && report[r] == kReportTimes[r]; ++r)
-    row(fmt::format("{:.1f} s", report[r]), rs[r], fmt::format("{:.1f}", paper[r]));
-  if (report.size() > paper_reports || report.back() != kReportTimes[paper_reports - 1])
-    row(fmt::format("{:.2f} s", last.t), fin, "");
-  fmt::print("  deepest point at the end: x = {:.2f} m under the deck, {:.2f} m in the window\n",
-             last.x_deck_scour, last.x_max_scour);
+  bridge::print_scour_table(deck_x, win, kMeanWindow, report, paper_reports, rs, last);
   fmt::print("  deck drag peak {:.3g} N/m at t = {:.2f} s; lift {:.3g} ... {:.3g} N/m\n", drag_max,
              t_drag, lift_min, lift_max);
   if (through)

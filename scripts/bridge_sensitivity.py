@@ -132,19 +132,27 @@ def ensemble_lines(args, rows, members):
                 parts.append("-" if mean is None else
                              f"{100 * mean:.2f} +- {100 * std:.2f}" if std is not None else f"{100 * mean:.2f}")
             cells.append(" / ".join(parts))
-        wall = sum(s.get("wall_time_s", 0.0) for s in runs) / len(runs)
+        wall = sum(run_wall(s) for s in runs) / len(runs)
         lines.append(f"| {change}: mean +- std of {len(runs)} members | " + " | ".join(cells) +
                      f" | {wall / 60:.1f} |")
     return lines
 
 
+def run_wall(s):
+    """[s] The whole run's wall time: all its legs (wall_time_total_s), or where a leg resumed
+    from a checkpoint without that record (an earlier build's), the last leg's (wall_time_s)."""
+    total = s.get("wall_time_total_s")
+    return total if total is not None else s.get("wall_time_s", 0.0)
+
+
 def wall_cell(s):
-    """The run's wall time [min]; a resumed run's summary.json has its last leg's only, so say
-    which leg, and a run beyond the last reporting time says where it ended."""
-    text = f"{s.get('wall_time_s', 0.0) / 60:.1f}"
+    """The run's wall time [min]; a run resumed from a checkpoint that has no record of the
+    earlier legs' wall time has its last leg's only, so say which leg; a run beyond the last
+    reporting time says where it ended."""
+    text = f"{run_wall(s) / 60:.1f}"
     notes = []
     t0 = s.get("resumed_from_time_s") or 0.0
-    if t0 > 0:
+    if t0 > 0 and s.get("wall_time_total_s") is None:
         notes.append(f"the leg from {t0:.1f} s after a resume, "
                      f"{s.get('wall_time_per_simulated_second_s', 0.0):.0f} s per simulated s")
     end = s.get("end_time_s")
@@ -177,7 +185,7 @@ def table(args, rows, members=1):
             vals = [s.get(key, {}).get(t) for t in REPORT]
             rec += [cm(v) for v in vals]
             cells.append(" / ".join(cm(v) or "-" for v in vals))
-        wall = s.get("wall_time_s", 0.0)
+        wall = run_wall(s)
         rec += [s.get("particles", ""), s.get("steps", ""), f"{wall / 60:.1f}",
                 f"{s.get('wall_time_per_simulated_second_s', 0.0):.0f}",
                 s.get("particles_removed", "")]

@@ -11,7 +11,7 @@ source "$(dirname "$0")/sph_run_test.sh"
 same_record() {  # run.json of two runs without the keys that differ between identical runs
   /usr/bin/python3 - "$1" "$2" <<'PY'
 import json, sys
-volatile = {"wall_time_s", "checks_wall_time_s", "particle_steps_per_second", "start_time_utc",
+volatile = {"wall_time_s", "wall_time_total_s", "checks_wall_time_s", "particle_steps_per_second", "start_time_utc",
             "command_line", "resumed"}
 a, b = ({k: v for k, v in json.load(open(p)).items() if k not in volatile} for p in sys.argv[1:])
 for k in sorted(set(a) | set(b)):
@@ -45,7 +45,9 @@ case_() {  # name, --set ...
       { echo "FAIL $name: second resume"; fail=1; }
   fi
   local f n=0
-  for f in $(cd "$a" && find . -type f ! -name run.json ! -name run.log | LC_ALL=C sort); do
+  # Every file but the records of the run (run.json, run.log) and of its wall time beside each
+  # checkpoint (*.bin.json), which differ between identical runs.
+  for f in $(cd "$a" && find . -type f ! -name run.json ! -name run.log ! -name '*.bin.json' | LC_ALL=C sort); do
     n=$((n + 1))
     cmp -s "$a/$f" "$b/$f" || { echo "FAIL $name: $f differs"; fail=1; }
   done

@@ -30,7 +30,7 @@ esac
 strip_summary() {
   /usr/bin/python3 - "$1" <<'PY'
 import json, sys
-volatile = {"wall_time_s", "wall_time_per_simulated_second_s", "git_hash", "version",
+volatile = {"wall_time_s", "wall_time_total_s", "wall_time_per_simulated_second_s", "git_hash", "version",
             "command_line", "threads", "scene"}
 def strip(v):
     if isinstance(v, dict):

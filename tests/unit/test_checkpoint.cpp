@@ -1,11 +1,13 @@
 // Checkpoint files: records round-trip exactly; a truncated file, a flipped byte, another format
 // version or another file's header are refused with a message naming the file; list/prune keep
-// the newest by step.
+// the newest by step; a run checkpoint's wall-time record goes beside it and with it.
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <sph/io/checkpoint.hpp>
+#include <sph/scene/run.hpp>
 #include <string>
 #include <vector>
 
@@ -107,4 +109,27 @@ TEST_CASE("checkpoints are listed by step and pruned to the newest", "[io][check
   REQUIRE(all.size() == 2);
   CHECK(fs::path(all.front()).filename() == checkpoint_name(30));
   CHECK(fs::exists(dir / "notes.txt"));
+}
+
+TEST_CASE("a run checkpoint's wall-time record lies beside it and is pruned with it",
+          "[io][checkpoint]") {
+  const auto dir = fresh_dir("wall_record");
+  const auto bin = [&](long s) { return (dir / checkpoint_name(s)).string(); };
+  sph::write_run_checkpoint(dir.string(), 10, sample(), 2, {}, 12.5);
+  sph::write_run_checkpoint(dir.string(), 20, sample(), 2, {}, 31.25);
+  CHECK(sph::checkpoint_wall_time(bin(10)) == 12.5);  // exact: a double through JSON
+  CHECK(sph::checkpoint_wall_time(bin(20)) == 31.25);
+  // The checkpoint itself is the same whatever the wall time (a resumed run's equal a straight
+  // one's).
+  sph::write_run_checkpoint((dir / "other").string(), 20, sample(), 2, {}, 99.0);
+  CHECK(bytes_of(bin(20)) == bytes_of(dir / "other" / checkpoint_name(20)));
+  sph::write_run_checkpoint(dir.string(), 30, sample(), 2, {}, 40.0);  // prunes step 10
+  CHECK_FALSE(fs::exists(bin(10)));
+  CHECK_FALSE(fs::exists(bin(10) + ".json"));
+  CHECK(std::isnan(sph::checkpoint_wall_time(bin(10))));
+  // Unknown (a leg resumed from an earlier build's checkpoint): no record, and none left over.
+  sph::write_run_checkpoint(dir.string(), 30, sample(), 2, {});
+  CHECK(std::isnan(sph::checkpoint_wall_time(bin(30))));
+  CHECK(list_checkpoints(dir.string()).size() == 2);
+  CHECK(list_checkpoints((dir / "other").string()).size() == 1);
 }

@@ -13,6 +13,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <sph/io/checkpoint.hpp>
+#include <sph/io/text_output.hpp>
 #include <sph/kernels/kernels.hpp>
 #include <sph/scene/driver.hpp>
 #include <sph/scene/restart.hpp>
@@ -88,14 +89,36 @@ io::CheckpointData newest_valid_checkpoint(const std::string& dir, const std::st
 }
 
 std::string write_run_checkpoint(const std::string& dir, long step, const io::CheckpointData& d,
-                                 int keep, const std::function<void()>& halfway) {
+                                 int keep, const std::function<void()>& halfway,
+                                 double run_wall_time) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw std::runtime_error("cannot create '" + dir + "': " + ec.message());
   const std::string path = (fs::path(dir) / io::checkpoint_name(step)).string();
   io::write_checkpoint(path, d, halfway);
+  if (std::isfinite(run_wall_time)) {
+    nlohmann::ordered_json rec;
+    rec["wall_time_s"] = run_wall_time;
+    io::write_text_atomic(path + ".json", rec.dump() + "\n");
+  } else {
+    fs::remove(path + ".json", ec);  // an earlier leg's record of the same step would be wrong
+  }
   io::prune_checkpoints(dir, keep);
+  for (const auto& e : fs::directory_iterator(dir, ec)) {  // the records of pruned checkpoints
+    const fs::path rec = e.path();
+    if (rec.extension() == ".json" && rec.stem().extension() == ".bin" &&
+        !fs::exists(rec.parent_path() / rec.stem(), ec))
+      fs::remove(rec, ec);
+  }
   return path;
+}
+
+double checkpoint_wall_time(const std::string& path) {
+  std::ifstream in(path + ".json");
+  const auto rec = nlohmann::json::parse(in, nullptr, false);
+  if (rec.is_object() && rec.contains("wall_time_s") && rec["wall_time_s"].is_number())
+    return rec["wall_time_s"].get<double>();
+  return std::numeric_limits<double>::quiet_NaN();
 }
 
 void check_resume_dir(const std::string& dir) {

@@ -119,6 +119,7 @@ RunSummary drive_run(Sim& sim, const SceneConfig& cfg, const DriveOptions& opt,
     folder = std::make_unique<RunFolder>(cfg, opt.output_dir, opt.command_line, p.size(), &st);
     folder->reindex_snapshots(p);
     s.resumed_from = sim.steps();
+    s.wall_time_before = checkpoint_wall_time(d.source);
     std::printf("%s: resumed from %s (step %ld, t = %.9g s)\n", opt.program.c_str(),
                 d.source.c_str(), sim.steps(), static_cast<double>(sim.time()));
   } else {
@@ -143,10 +144,14 @@ RunSummary drive_run(Sim& sim, const SceneConfig& cfg, const DriveOptions& opt,
   // time.end keep that state in memory and a checkpoint of the shortened end writes it instead.
   std::optional<io::CheckpointData> before_step;
   bool shortened_end = false;  // the last step was shortened to land on time.end
+  // The run's wall time so far: the legs before a resume and this one.
+  const auto run_wall = [&] {
+    return s.wall_time_before + std::chrono::duration<double>(clock::now() - t_wall0).count();
+  };
   const auto write_checkpoint = [&] {
     if (shortened_end && before_step) {
       s.checkpoint = write_run_checkpoint(ck_dir, sim.steps() - 1, *before_step,
-                                          cfg.checkpoint.keep, opt.checkpoint_halfway);
+                                          cfg.checkpoint.keep, opt.checkpoint_halfway, run_wall());
       return;
     }
     if (shortened_end)  // dt grew more than the window below allows in one step
@@ -155,7 +160,7 @@ RunSummary drive_run(Sim& sim, const SceneConfig& cfg, const DriveOptions& opt,
                    "on time.end: a run extended from it is not the longer run bit for bit\n",
                    opt.program.c_str(), static_cast<double>(sim.time()));
     s.checkpoint = write_run_checkpoint(ck_dir, sim.steps(), checkpoint_data(), cfg.checkpoint.keep,
-                                        opt.checkpoint_halfway);
+                                        opt.checkpoint_halfway, run_wall());
   };
   // Checkpoints by simulated time at the multiples of the interval, and by wall time.
   const Real every = opt.checkpoints ? cfg.checkpoint.interval : 0;
@@ -238,6 +243,8 @@ RunSummary drive_run(Sim& sim, const SceneConfig& cfg, const DriveOptions& opt,
     s.wall_time = std::chrono::duration<double>(clock::now() - t_wall0).count();
     s.snapshots = folder->snapshots();
     run.set("wall_time_s", s.wall_time).set("steps", s.steps);
+    if (std::isfinite(s.wall_time_before))  // all legs (a resumed run's earlier ones too)
+      run.set("wall_time_total_s", s.wall_time_before + s.wall_time);
     run.set("end_time_s", s.end_time).set("snapshots", s.snapshots);
     run.set("particle_steps_per_second", s.particle_steps_per_second);
     run.set("checks_wall_time_s", checks.wall_time());

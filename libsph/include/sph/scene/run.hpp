@@ -3,6 +3,7 @@
 /// code that wants a complete run folder (snapshots, XDMF, timeseries.csv, run.json).
 #include <csignal>
 #include <functional>
+#include <limits>
 #include <sph/io/checkpoint.hpp>
 #include <sph/scene/config.hpp>
 #include <sph/scene/run_folder.hpp>
@@ -68,6 +69,10 @@ struct RunSummary {
   /// (empty without open boundaries)
   std::vector<Real> mass_in, mass_out;
   long resumed_from = -1;  ///< the step of the checkpoint resumed from (-1: a fresh run)
+  /// [s] the wall time of the legs before this one, to the checkpoint resumed from (0 for a
+  /// fresh run; NaN if that checkpoint has no record of it: one by an earlier build). The run's
+  /// whole cost is wall_time_before + wall_time.
+  double wall_time_before = 0;
 };
 
 struct DriveOptions;  // sph/scene/driver.hpp
@@ -94,8 +99,15 @@ RunFolderState load_run_folder(const io::CheckpointData& d);
 io::CheckpointData newest_valid_checkpoint(const std::string& dir, const std::string& program);
 
 /// Writes `d` as DIR/checkpoint_STEP.bin (creating DIR), keeps the newest `keep`; returns the
-/// path. `halfway`: io::write_checkpoint's hook.
+/// path. `halfway`: io::write_checkpoint's hook. `run_wall_time` [s], the wall time of the run's
+/// legs so far (NaN: unknown), goes beside it into checkpoint_STEP.bin.json, not into the
+/// checkpoint, so that a stopped and resumed run's checkpoints stay those of a straight run byte
+/// for byte; a pruned checkpoint's record goes with it.
 std::string write_run_checkpoint(const std::string& dir, long step, const io::CheckpointData& d,
-                                 int keep, const std::function<void()>& halfway = {});
+                                 int keep, const std::function<void()>& halfway = {},
+                                 double run_wall_time = std::numeric_limits<double>::quiet_NaN());
+
+/// [s] The run's wall time to the checkpoint `path` (its .json record); NaN if it has none.
+double checkpoint_wall_time(const std::string& path);
 
 }  // namespace sph
