@@ -1,6 +1,6 @@
 // sph_run: run a scene file to its end time.
 //   sph_run SCENE.toml | --config SCENE.toml  --output DIR [--set key=value ...] [--dx DX]
-//   [--threads N] [--end-time T] [--overwrite] [--resume DIR] [--max-steps N] [--dry-run]
+//   [--threads N] [--end-time T] [--overwrite] [--resume [DIR]] [--max-steps N] [--dry-run]
 // The run folder keeps the console output in run.log. Exit codes (sph::exit_code): 0 done,
 // 1 usage error, 2 scene-file error, 3 output-folder error, 4 run failure, 5 stopped early with a
 // checkpoint (SIGINT/SIGTERM, --max-steps), 6 numerical failure (failed_state.h5 written).
@@ -11,6 +11,7 @@
 #include <csignal>
 #include <cstdlib>
 #include <exception>
+#include <filesystem>
 #include <limits>
 #include <sph/io/text_output.hpp>
 #include <sph/scene/builder.hpp>
@@ -82,6 +83,30 @@ void print_estimate(const sph::SceneConfig& cfg, const sph::SceneEstimate& e) {
              cfg.checkpoint.keep, bytes_text(e.checkpoint_bytes));
 }
 
+/// The folder that --resume continues: its DIR, or without one the --output folder, as
+/// bridge_scour's --resume. Throws CLI::ParseError for two different folders, a file as DIR (the
+/// scene given after a bare --resume) or no folder at all.
+std::string resumed_folder(const std::string& dir, const std::string& output) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (dir.empty()) {
+    if (output.empty()) throw CLI::RequiredError("--resume DIR (or --output DIR --resume)");
+    return output;
+  }
+  if (fs::is_regular_file(dir, ec))
+    throw CLI::ValidationError("--resume", "'" + dir +
+                                               "' is a file, not a run folder (give the scene "
+                                               "before --resume, or --resume DIR)");
+  const auto folder = [&](const std::string& x) {  // "run/" and "./run" are "run"
+    fs::path c = fs::weakly_canonical(x, ec);
+    return c.has_filename() ? c : c.parent_path();
+  };
+  if (!output.empty() && folder(dir) != folder(output))
+    throw CLI::ValidationError("--resume", "'" + dir + "' is not the --output folder '" + output +
+                                               "': give the run folder once");
+  return dir;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -99,10 +124,12 @@ int main(int argc, char** argv) {
   auto* out_opt = app.add_option("--output,-o", output,
                                  "run folder for snapshots, timeseries.csv and run.json");
   auto* resume_opt = app.add_option("--resume", resume,
-                                    "continue the run in this folder from its newest valid "
+                                    "continue the run in DIR (without DIR: the --output folder, "
+                                    "as bridge_scour's --resume) from its newest valid "
                                     "checkpoint, appending to its outputs (the same scene; "
-                                    "time.end may change)");
-  resume_opt->excludes(out_opt);
+                                    "time.end may change)")
+                         ->expected(0, 1)
+                         ->type_name("[DIR]");
   app.add_option("--set", sets,
                  "override a scene key, e.g. --set discretisation.dx=0.01 (repeatable)");
   sph::add_dx_shorthand(app, dx);
@@ -121,6 +148,7 @@ int main(int argc, char** argv) {
   app.footer(sph::exit_code_footer());
   try {
     app.parse(argc, argv);
+    if (resume_opt->count() > 0) resume = resumed_folder(resume, output);
     if (scene.empty()) scene = config;
     if (scene.empty()) throw CLI::RequiredError("SCENE (or --config SCENE)");
     if (output.empty() && resume.empty() && !dry_run)

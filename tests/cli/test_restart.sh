@@ -94,4 +94,23 @@ rc=$?
   { echo "FAIL resume with another scene: exit $rc"; cat "$work/other.log"; fail=1; }
 [ "$before" = "$(cd "$work/water_resumed" && md5sum timeseries.csv run.json)" ] ||
   { echo "FAIL resume with another scene changed the folder"; fail=1; }
+
+# --resume without DIR continues the --output folder (bridge_scour's form), to the same
+# checkpoint as the straight run; a file (the scene after a bare --resume) or another folder than
+# --output as DIR is a usage error (exit 1) naming what is wrong.
+sets=(--set time.timeseries_interval=0 --set discretisation.dx=0.02 --set time.output_interval=0.005)
+f="$work/flag_form"
+"$run" "$src/configs/dam_break.toml" "${sets[@]}" -o "$f" --max-steps 60 -q > "$work/flag.log" 2>&1
+"$run" "$src/configs/dam_break.toml" "${sets[@]}" -o "$f" --resume --max-steps 120 -q >> "$work/flag.log" 2>&1
+rc=$?
+[ "$rc" -eq 5 ] && grep -q "resumed from .*checkpoint_0000000060.bin" "$work/flag.log" &&
+  cmp -s "$f/checkpoints/checkpoint_0000000120.bin" "$work/water_straight/checkpoints/checkpoint_0000000120.bin" ||
+  { echo "FAIL -o DIR --resume: exit $rc, or not the straight run's checkpoint"; cat "$work/flag.log"; fail=1; }
+rc=0; "$run" "${sets[@]}" -o "$f" --resume "$src/configs/dam_break.toml" > "$work/flag_file.log" 2>&1 || rc=$?
+[ "$rc" -eq 1 ] && grep -q "is a file, not a run folder" "$work/flag_file.log" ||
+  { echo "FAIL --resume SCENE: exit $rc"; cat "$work/flag_file.log"; fail=1; }
+rc=0; "$run" "$src/configs/dam_break.toml" -o "$work/elsewhere" --resume "$f" > "$work/flag_two.log" 2>&1 || rc=$?
+[ "$rc" -eq 1 ] && grep -q "is not the --output folder" "$work/flag_two.log" && [ ! -e "$work/elsewhere" ] ||
+  { echo "FAIL --resume DIR -o OTHER: exit $rc"; cat "$work/flag_two.log"; fail=1; }
+echo "ok -o DIR --resume = --resume DIR (the straight run's checkpoint); a file or a second folder refused"
 exit $fail
