@@ -123,7 +123,9 @@ TEST_CASE("a run checkpoint's wall-time record lies beside it and is pruned with
   // one's).
   sph::write_run_checkpoint((dir / "other").string(), 20, sample(), 2, {}, 99.0);
   CHECK(bytes_of(bin(20)) == bytes_of(dir / "other" / checkpoint_name(20)));
+  write_bytes(bin(25) + ".json", "{\"wall_time_s\":1}");  // its checkpoint's write was killed
   sph::write_run_checkpoint(dir.string(), 30, sample(), 2, {}, 40.0);  // prunes step 10
+  CHECK_FALSE(fs::exists(bin(25) + ".json"));
   CHECK_FALSE(fs::exists(bin(10)));
   CHECK_FALSE(fs::exists(bin(10) + ".json"));
   CHECK(std::isnan(sph::checkpoint_wall_time(bin(10))));

@@ -95,7 +95,8 @@ std::string write_run_checkpoint(const std::string& dir, long step, const io::Ch
   fs::create_directories(dir, ec);
   if (ec) throw std::runtime_error("cannot create '" + dir + "': " + ec.message());
   const std::string path = (fs::path(dir) / io::checkpoint_name(step)).string();
-  io::write_checkpoint(path, d, halfway);
+  // The record first: a kill between the two leaves a record without its checkpoint (removed
+  // below at the next write), never a checkpoint without its record.
   if (std::isfinite(run_wall_time)) {
     nlohmann::ordered_json rec;
     rec["wall_time_s"] = run_wall_time;
@@ -103,6 +104,7 @@ std::string write_run_checkpoint(const std::string& dir, long step, const io::Ch
   } else {
     fs::remove(path + ".json", ec);  // an earlier leg's record of the same step would be wrong
   }
+  io::write_checkpoint(path, d, halfway);
   io::prune_checkpoints(dir, keep);
   for (const auto& e : fs::directory_iterator(dir, ec)) {  // the records of pruned checkpoints
     const fs::path rec = e.path();

@@ -102,7 +102,8 @@ io::CheckpointData newest_valid_checkpoint(const std::string& dir, const std::st
 /// path. `halfway`: io::write_checkpoint's hook. `run_wall_time` [s], the wall time of the run's
 /// legs so far (NaN: unknown), goes beside it into checkpoint_STEP.bin.json, not into the
 /// checkpoint, so that a stopped and resumed run's checkpoints stay those of a straight run byte
-/// for byte; a pruned checkpoint's record goes with it.
+/// for byte; it is written first, and a pruned checkpoint's record (or one whose checkpoint was
+/// never completed) is removed.
 std::string write_run_checkpoint(const std::string& dir, long step, const io::CheckpointData& d,
                                  int keep, const std::function<void()>& halfway = {},
                                  double run_wall_time = std::numeric_limits<double>::quiet_NaN());
