@@ -100,6 +100,8 @@ TEST_CASE("checkpoints are listed by step and pruned to the newest", "[io][check
     write_checkpoint((dir / checkpoint_name(s)).string(), sample());
   write_bytes(dir / "checkpoint_0000000999.bin.tmp", "half");  // a write that was killed
   write_bytes(dir / "notes.txt", "x");
+  write_bytes(checkpoint_record_path((dir / checkpoint_name(5)).string()), "{}");  // pruned with it
+  write_bytes(checkpoint_record_path((dir / checkpoint_name(120)).string()), "{}");  // kept with it
   auto all = list_checkpoints(dir.string());
   REQUIRE(all.size() == 4);
   CHECK(fs::path(all.front()).filename() == checkpoint_name(5));
@@ -109,6 +111,8 @@ TEST_CASE("checkpoints are listed by step and pruned to the newest", "[io][check
   REQUIRE(all.size() == 2);
   CHECK(fs::path(all.front()).filename() == checkpoint_name(30));
   CHECK(fs::exists(dir / "notes.txt"));
+  CHECK_FALSE(fs::exists(checkpoint_record_path((dir / checkpoint_name(5)).string())));
+  CHECK(fs::exists(checkpoint_record_path((dir / checkpoint_name(120)).string())));
 }
 
 TEST_CASE("a run checkpoint's wall-time record lies beside it and is pruned with it",
@@ -123,11 +127,12 @@ TEST_CASE("a run checkpoint's wall-time record lies beside it and is pruned with
   // one's).
   sph::write_run_checkpoint((dir / "other").string(), 20, sample(), 2, {}, 99.0);
   CHECK(bytes_of(bin(20)) == bytes_of(dir / "other" / checkpoint_name(20)));
-  write_bytes(bin(25) + ".json", "{\"wall_time_s\":1}");  // its checkpoint's write was killed
+  write_bytes(checkpoint_record_path(bin(25)),
+              "{\"wall_time_s\":1}");  // its checkpoint's write was killed
   sph::write_run_checkpoint(dir.string(), 30, sample(), 2, {}, 40.0);  // prunes step 10
-  CHECK_FALSE(fs::exists(bin(25) + ".json"));
+  CHECK_FALSE(fs::exists(checkpoint_record_path(bin(25))));
   CHECK_FALSE(fs::exists(bin(10)));
-  CHECK_FALSE(fs::exists(bin(10) + ".json"));
+  CHECK_FALSE(fs::exists(checkpoint_record_path(bin(10))));
   CHECK(std::isnan(sph::checkpoint_wall_time(bin(10))));
   // Unknown (a leg resumed from an earlier build's checkpoint): no record, and none left over.
   sph::write_run_checkpoint(dir.string(), 30, sample(), 2, {});

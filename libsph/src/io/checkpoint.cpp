@@ -190,10 +190,19 @@ std::vector<std::string> list_checkpoints(const std::string& dir) {
   return paths;
 }
 
+std::string checkpoint_record_path(const std::string& checkpoint) { return checkpoint + ".json"; }
+
 void prune_checkpoints(const std::string& dir, int keep) {
   const auto all = list_checkpoints(dir);
   for (std::size_t k = 0; k + static_cast<std::size_t>(std::max(keep, 1)) < all.size(); ++k)
     std::remove(all[k].c_str());
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {  // records without their checkpoint
+    const fs::path rec = e.path();
+    if (rec.extension() == ".json" && step_of(rec.stem().string()) >= 0 &&
+        !fs::exists(rec.parent_path() / rec.stem(), ec))
+      fs::remove(rec, ec);
+  }
 }
 
 }  // namespace sph::io

@@ -95,28 +95,23 @@ std::string write_run_checkpoint(const std::string& dir, long step, const io::Ch
   fs::create_directories(dir, ec);
   if (ec) throw std::runtime_error("cannot create '" + dir + "': " + ec.message());
   const std::string path = (fs::path(dir) / io::checkpoint_name(step)).string();
-  // The record first: a kill between the two leaves a record without its checkpoint (removed
-  // below at the next write), never a checkpoint without its record.
+  // The record first: a kill between the two leaves a record without its checkpoint (pruned at
+  // the next write), never a checkpoint without its record.
+  const std::string record = io::checkpoint_record_path(path);
   if (std::isfinite(run_wall_time)) {
     nlohmann::ordered_json rec;
     rec["wall_time_s"] = run_wall_time;
-    io::write_text_atomic(path + ".json", rec.dump() + "\n");
+    io::write_text_atomic(record, rec.dump() + "\n");
   } else {
-    fs::remove(path + ".json", ec);  // an earlier leg's record of the same step would be wrong
+    fs::remove(record, ec);  // an earlier leg's record of the same step would be wrong
   }
   io::write_checkpoint(path, d, halfway);
   io::prune_checkpoints(dir, keep);
-  for (const auto& e : fs::directory_iterator(dir, ec)) {  // the records of pruned checkpoints
-    const fs::path rec = e.path();
-    if (rec.extension() == ".json" && rec.stem().extension() == ".bin" &&
-        !fs::exists(rec.parent_path() / rec.stem(), ec))
-      fs::remove(rec, ec);
-  }
   return path;
 }
 
 double checkpoint_wall_time(const std::string& path) {
-  std::ifstream in(path + ".json");
+  std::ifstream in(io::checkpoint_record_path(path));
   const auto rec = nlohmann::json::parse(in, nullptr, false);
   if (rec.is_object() && rec.contains("wall_time_s") && rec["wall_time_s"].is_number())
     return rec["wall_time_s"].get<double>();

@@ -85,7 +85,12 @@ std::string checkpoint_name(long step);
 /// The checkpoints in `dir`, oldest first (by the step in their names).
 std::vector<std::string> list_checkpoints(const std::string& dir);
 
-/// Deletes all but the newest `keep` checkpoints in `dir`.
+/// The record kept beside a checkpoint (NAME.bin.json: the run's wall time to it, written by
+/// sph::write_run_checkpoint), outside the checkpoint so that its bytes depend on the state alone.
+std::string checkpoint_record_path(const std::string& checkpoint);
+
+/// Deletes all but the newest `keep` checkpoints in `dir`, with their records, and any record
+/// whose checkpoint is gone (its write was killed).
 void prune_checkpoints(const std::string& dir, int keep);
 
 }  // namespace sph::io

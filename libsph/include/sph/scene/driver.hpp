@@ -144,10 +144,11 @@ RunSummary drive_run(Sim& sim, const SceneConfig& cfg, const DriveOptions& opt,
   // time.end keep that state in memory and a checkpoint of the shortened end writes it instead.
   std::optional<io::CheckpointData> before_step;
   bool shortened_end = false;  // the last step was shortened to land on time.end
-  // The run's wall time so far: the legs before a resume and this one.
-  const auto run_wall = [&] {
-    return s.wall_time_before + std::chrono::duration<double>(clock::now() - t_wall0).count();
+  // [s] This leg's wall time so far, and the run's: the legs before a resume and this one.
+  const auto leg_wall = [&] {
+    return std::chrono::duration<double>(clock::now() - t_wall0).count();
   };
+  const auto run_wall = [&] { return s.wall_time_before + leg_wall(); };
   const auto write_checkpoint = [&] {
     if (shortened_end && before_step) {
       s.checkpoint = write_run_checkpoint(ck_dir, sim.steps() - 1, *before_step,
@@ -232,7 +233,7 @@ RunSummary drive_run(Sim& sim, const SceneConfig& cfg, const DriveOptions& opt,
       run.set("checkpoint", std::filesystem::relative(s.checkpoint, dir).string());
     });
     s.snapshots = folder->snapshots();
-    s.wall_time = std::chrono::duration<double>(clock::now() - t_wall0).count();
+    s.wall_time = leg_wall();
     return s;
   }
   // The final checkpoint before the final snapshot and `completed = true`: the folder state of a
@@ -240,7 +241,7 @@ RunSummary drive_run(Sim& sim, const SceneConfig& cfg, const DriveOptions& opt,
   if (opt.final_checkpoint && (every > 0 || wall_every > 0)) write_checkpoint();
   const int before = folder->snapshots();
   folder->finish(step_state(sim), p, [&](io::JsonObject& run) {
-    s.wall_time = std::chrono::duration<double>(clock::now() - t_wall0).count();
+    s.wall_time = leg_wall();
     s.snapshots = folder->snapshots();
     run.set("wall_time_s", s.wall_time).set("steps", s.steps);
     if (std::isfinite(s.wall_time_before))  // all legs (a resumed run's earlier ones too)
