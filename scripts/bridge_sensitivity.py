@@ -17,7 +17,9 @@ members' mean +- sample standard deviation per row.
 folder holds a summary.json are not run again; a row with a checkpoint resumes (--resume), so a
 stopped study continues where it stopped. --jobs runs that many rows at once on one thread each
 (on 2 cores two 1-thread runs do more work per hour than one 2-thread run). Writes
-OUT/sensitivity.csv and OUT/sensitivity.md (the table for docs/bridge.md).
+OUT/sensitivity.csv and OUT/sensitivity.md (the table for docs/bridge.md) of the rows asked for,
+and OUT/sensitivity.png of every row in OUT (scripts/plot_sensitivity.py, which also sets two
+studies side by side).
 """
 import argparse
 import csv
@@ -235,6 +237,20 @@ def main():
                                          member_rows(rows, args.members)):
                 print(f"bridge_sensitivity: {name}: {status}", flush=True)
     table(args, rows, args.members)
+    plot_study(args.out)
+
+
+def plot_study(out):
+    """OUT/sensitivity.png: every row of the study folder, by scripts/plot_sensitivity.py."""
+    import plot_sensitivity
+
+    png = os.path.join(out, "sensitivity.png")
+    try:
+        plot_sensitivity.plot([plot_sensitivity.read_study(out)], png, plot_sensitivity.band_cm())
+    except ImportError as e:  # matplotlib missing: the table stands without its plot
+        print(f"bridge_sensitivity: no plot ({e}); scripts/install_deps.sh installs matplotlib")
+        return
+    print(f"bridge_sensitivity: wrote {png}")
 
 
 if __name__ == "__main__":

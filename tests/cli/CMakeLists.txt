@@ -64,6 +64,10 @@ add_test(NAME "cli: scour_ladder.py: order and Richardson value of a known ladde
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_scour_ladder.sh ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scour_ladder)
 set_tests_properties("cli: scour_ladder.py: order and Richardson value of a known ladder, oscillation banded, a running level counted"
   PROPERTIES LABELS cli TIMEOUT 60)
+add_test(NAME "cli: bridge_sensitivity.py and plot_sensitivity.py: rows plotted in cm, an ensemble's mean +- sd as the table's, a running row left out, bad input refused"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_sensitivity_plot.sh ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sensitivity_plot)
+set_tests_properties("cli: bridge_sensitivity.py and plot_sensitivity.py: rows plotted in cm, an ensemble's mean +- sd as the table's, a running row left out, bad input refused"
+  PROPERTIES LABELS cli TIMEOUT 120)
 
 # The one command-line dialect on every app (issue 17, item 4): --version, --help with the common
 # flags and the exit codes, a bad flag; run.log and run.json's provenance (a few seconds).
