@@ -54,7 +54,7 @@ def row_values(folder, name):
 
 
 def read_study(spec):
-    folder, _, label = spec.partition(":")
+    folder, _, label = (spec, "", "") if os.path.isdir(spec) else spec.partition(":")
     if not os.path.isdir(folder):
         sys.exit(f"plot_sensitivity: {folder}: no such study folder")
     rows, summary = {}, None
@@ -143,7 +143,7 @@ def main():
     band = band_cm(args.band)
     studies = [read_study(s) for s in args.studies]
     plot(studies, args.out, band)
-    print(f"plot_sensitivity: wrote {args.out} ({len(studies)} studies)")
+    print(f"plot_sensitivity: wrote {args.out} ({len(studies)} {'study' if len(studies) == 1 else 'studies'})")
 
 
 if __name__ == "__main__":
