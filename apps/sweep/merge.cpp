@@ -222,6 +222,10 @@ int merge(const MergeInput& in) {
   sph::apps::Json axes = sph::apps::Json::array();
   for (const auto& a : in.axes) axes.push_back({{"key", a.key}, {"values", a.labels}});
   sph::apps::set_json(sj, "axes", axes);
+  sph::apps::Json inflows = sph::apps::Json::object();  // the sweep file's 'inflows', by hb
+  for (const Case& k : in.cases)
+    if (!k.c.inflow.empty()) inflows[fmt::format("{}", k.c.opening_height)] = k.c.inflow;
+  if (!inflows.empty()) sph::apps::set_json(sj, "inflows", inflows);
   sj.write((f.out / "sweep.json").string());
 
   std::vector<std::string> head = {"case", "hb [m]", "rho_s [kg/m^3]"};

@@ -3,6 +3,7 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <filesystem>
 #include <sph/scene/builder.hpp>
@@ -46,14 +47,21 @@ sph::SceneConfig load_base_scene(const Plan& plan, std::size_t n_file_sets) {
   }
 }
 
+/// "inflows[I]": the place of case k's inflow section in the sweep file.
+std::string inflow_place(const Plan& plan, const Case& k) {
+  const auto& hb = plan.sweep.opening_heights;
+  const auto i = std::find(hb.begin(), hb.end(), k.c.opening_height) - hb.begin();
+  return fmt::format("inflows[{}]", i);
+}
+
 /// The scene of one case. The base scene is valid, so an error is one of the case's own
-/// overrides (hb, rho_s, a further axis's value): it names the sweep file's list that holds the
-/// first culprit.
+/// overrides (hb, rho_s, a further axis's value, the hb's inflow): it names the sweep file's
+/// list that holds the first culprit.
 sph::SceneConfig load_case_scene(const Plan& plan, const Case& k) {
   try {
     return sph::apps::load_app_scene(plan.scene, k.sets);
   } catch (const sph::ConfigError& e) {
-    const std::size_t own = plan.sets.size();  // k.sets: plan.sets, then hb, rho_s, the axes
+    const std::size_t own = plan.sets.size();  // k.sets: plan.sets, hb, rho_s, axes, inflow
     std::string where = "sediment_densities";
     for (std::size_t j = own; j < k.sets.size(); ++j) {
       std::vector<std::string> one = plan.sets;
@@ -63,12 +71,14 @@ sph::SceneConfig load_case_scene(const Plan& plan, const Case& k) {
       } catch (const sph::ConfigError& one_error) {
         const std::size_t q = j - own;
         const bool key_bad = std::string(one_error.what()).find("unknown key") != std::string::npos;
+        const std::size_t n_axes = plan.sweep.axes.size();
         where = q == 0   ? "opening_heights"
                 : q == 1 ? "sediment_densities"
-                : q - 2 < plan.sweep.axes.size()
+                : q - 2 < n_axes
                     ? (key_bad ? fmt::format("axes[{}].key", q - 2)
                                : fmt::format("axes[{}].values[{}]", q - 2, k.c.axis_value[q - 2]))
-                    : "ensemble";
+                : q - 2 == n_axes && !k.c.inflow.empty() ? inflow_place(plan, k)
+                                                         : "ensemble";
         break;
       }
     }
@@ -112,6 +122,9 @@ Plan make_plan(const std::string& config, int ensemble, const std::vector<std::s
         throw sph::ConfigError(
             "--set", override_path(s),
             fmt::format("the sweep sets it: list the values in axes[{}] of {}", q, config));
+    if (override_path(s) == "bridge.inflow" && !plan.sweep.inflows.empty())
+      throw sph::ConfigError("--set", "bridge.inflow",
+                             "the sweep sets it per opening height: 'inflows' of " + config);
     sets.push_back(s);
   }
   plan.sets = sets;

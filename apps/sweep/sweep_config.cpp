@@ -1,5 +1,5 @@
 // Sweep-file parser: TOML (toml++) -> validated SweepConfig (apps/sweep/sweep_config.hpp).
-// The format is eight top-level keys; docs/bridge.md ("Sweeps") documents them.
+// The format is nine top-level keys; docs/bridge.md ("Sweeps") documents them.
 #include "sweep_config.hpp"
 
 #include <fmt/format.h>
@@ -20,12 +20,15 @@ namespace {
 namespace fs = std::filesystem;
 
 /// The keys of a sweep file, in the order docs/bridge.md lists them.
-constexpr std::string_view kKeys[] = {"title", "scene", "opening_heights", "sediment_densities",
-                                      "axes",  "set",   "ensemble",        "perturbation"};
+constexpr std::string_view kKeys[] = {
+    "title", "scene", "opening_heights", "sediment_densities", "inflows",
+    "axes",  "set",   "ensemble",        "perturbation"};
 
-/// The keys of the scene the sweep sets itself; a `set` entry may not change them.
+/// The keys of the scene the sweep sets itself; a `set` entry may not change them (nor
+/// bridge.inflow where the sweep has `inflows`).
 constexpr std::string_view kAxisKeys[] = {"bridge.opening_height",
                                           "discretisation.perturbation_seed"};
+constexpr std::string_view kInflowKey = "bridge.inflow";
 
 std::string allowed_keys() {
   std::string s;
@@ -144,7 +147,8 @@ class Reader {
   }
 
   /// The optional array of "key=value" strings; none may set a key of `axes`.
-  std::vector<std::string> sets(std::string_view key, const std::vector<SweepAxis>& axes) {
+  std::vector<std::string> sets(std::string_view key, const std::vector<SweepAxis>& axes,
+                                bool has_inflows) {
     const std::string k(key);
     const std::string what = "an array of \"key=value\" strings, e.g. [\"time.end=2.0\"]";
     const toml::node* n = root_.get(key);
@@ -175,7 +179,48 @@ class Reader {
           fail(&e, ek,
                fmt::format("\"{}\" sets the key of axes[{}]; list its values there instead", text,
                            q));
+      if (has_inflows && path == kInflowKey)
+        fail(&e, ek,
+             fmt::format("\"{}\" sets the inflow that 'inflows' gives per opening height", text));
       out.push_back(text);
+    }
+    return out;
+  }
+
+  /// The optional inflow sections, one per opening height (`n_hb` of them), each an existing
+  /// file; relative paths resolved against the sweep file's folder.
+  std::vector<std::string> inflows(std::size_t n_hb) {
+    const std::string what = fmt::format(
+        "an array of {} section.csv paths, one per opening height (bridge_scour "
+        "--record-section of a full run with that hb)",
+        n_hb ? n_hb : 1);
+    const toml::node* n = root_.get("inflows");
+    if (!n) return {};
+    const toml::array* a = n->as_array();
+    if (!a) fail(n, "inflows", fmt::format("wrong type: expected {}, got {}", what, describe(*n)));
+    if (n_hb == 0)
+      fail(n, "inflows",
+           "needs 'opening_heights': each inflow section belongs to the opening height at its "
+           "place in that list");
+    if (a->size() != n_hb)
+      fail(n, "inflows",
+           fmt::format("{} paths for {} opening heights; expected {}", a->size(), n_hb, what));
+    std::vector<std::string> out;
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      const toml::node& e = *a->get(i);
+      const std::string ek = fmt::format("inflows[{}]", i);
+      const auto* s = e.as_string();
+      if (!s || s->get().empty())
+        fail(&e, ek, fmt::format("expected a section.csv path, got {}", describe(e)));
+      fs::path path = s->get();
+      if (path.is_relative()) path = (fs::path(source_).parent_path() / path).lexically_normal();
+      std::error_code ec;
+      if (!fs::is_regular_file(path, ec))
+        fail(&e, ek,
+             fmt::format("no such file '{}' (record it with bridge_scour --record-section X on "
+                         "a full run with this opening height)",
+                         path.string()));
+      out.push_back(path.string());
     }
     return out;
   }
@@ -231,6 +276,8 @@ class Reader {
                        key));
     if (key == "bridge.opening_height")
       fail(n, where, "the opening height is the sweep's own axis: list it in 'opening_heights'");
+    if (key == kInflowKey && root_.get("inflows"))
+      fail(n, where, "the inflow is given per opening height in 'inflows'");
     if (key.rfind("discretisation.perturbation", 0) == 0)
       fail(n, where, "the perturbation is the ensemble's: use 'ensemble' and 'perturbation'");
     for (std::size_t j = 0; j < earlier.size(); ++j)
@@ -318,10 +365,12 @@ std::vector<SweepCase> SweepConfig::cases() const {
   for (const SweepAxis& a : axes) points *= a.values.size();
   std::vector<SweepCase> out;
   for (Real rho : sediment_densities)
-    for (Real hb : opening_heights)
+    for (std::size_t i_hb = 0; i_hb < opening_heights.size(); ++i_hb)
       for (std::size_t p = 0; p < points; ++p) {
+        const Real hb = opening_heights[i_hb];
         SweepCase c;
         c.opening_height = hb;
+        if (!inflows.empty()) c.inflow = inflows[i_hb];
         c.sediment_density = rho;
         c.axis_value.assign(axes.size(), 0);
         for (std::size_t q = axes.size(), rest = p; q-- > 0; rest /= axes[q].values.size())
@@ -348,6 +397,7 @@ std::vector<std::string> sweep_case_overrides(const SweepCase& c, const std::str
       "phases." + sediment_phase + ".rho0=" + toml_float(c.sediment_density)};
   for (std::size_t q = 0; q < axes.size() && q < c.axis_value.size(); ++q)
     out.push_back(axes[q].key + "=" + axes[q].values[static_cast<std::size_t>(c.axis_value[q])]);
+  if (!c.inflow.empty()) out.push_back(std::string(kInflowKey) + "=" + toml_string(c.inflow));
   if (c.member >= 0) {
     out.push_back("discretisation.perturbation=" + toml_float(perturbation));
     out.push_back(fmt::format("discretisation.perturbation_seed={}", c.member + 1));
@@ -371,8 +421,9 @@ SweepConfig parse_sweep_config(std::string_view text, const std::string& source)
     cfg.scene = (fs::path(source).parent_path() / cfg.scene).lexically_normal().string();
   cfg.opening_heights = r.numbers("opening_heights", "m", 0);
   cfg.sediment_densities = r.numbers("sediment_densities", "kg/m^3", 1e5);
+  cfg.inflows = r.inflows(cfg.opening_heights.size());
   cfg.axes = r.axes();
-  cfg.sets = r.sets("set", cfg.axes);
+  cfg.sets = r.sets("set", cfg.axes, !cfg.inflows.empty());
   cfg.ensemble = r.integer("ensemble", 1, 1, 1000);
   cfg.perturbation = r.number("perturbation", cfg.perturbation, 0, 0.1, "dx");
   return cfg;

@@ -27,6 +27,9 @@ struct SweepCase {
   Real sediment_density = 0;    ///< [kg/m^3] rho_s, written to phases.SEDIMENT.rho0
   std::vector<int> axis_value;  ///< per further axis, the index of this case's value
   int member = -1;              ///< ensemble member m (seed m + 1); -1: no ensemble
+  /// The near field's inflow section for this hb (`inflows`, written to bridge.inflow); "" = the
+  /// base scene's
+  std::string inflow;
   /// "case_K_hbHB_rhoRHO", e.g. "case_3_hb0.5_rho2000", then "_NAMEVALUE" for each further axis
   /// ("_friction_angle35"), then "_mM" if a member
   std::string folder;
@@ -47,8 +50,12 @@ struct SweepConfig {
   /// [m] hb values, > 0; empty if the file has none: the base scene's (scour_sweep fills it in)
   std::vector<Real> opening_heights;
   std::vector<Real> sediment_densities;  ///< [kg/m^3] rho_s values, > 0 and <= 1e5; as above
-  std::vector<SweepAxis> axes;           ///< further axes, in the file's order
-  std::vector<std::string> sets;         ///< "key=value" scene overrides for every case
+  /// Per opening height, the section.csv that feeds the near field (bridge_scour
+  /// --record-section of a full run with that hb), paths resolved against the sweep file's
+  /// folder; empty = every case the base scene's bridge.inflow. Same length as opening_heights.
+  std::vector<std::string> inflows;
+  std::vector<SweepAxis> axes;    ///< further axes, in the file's order
+  std::vector<std::string> sets;  ///< "key=value" scene overrides for every case
   /// Runs per (hb, rho_s): 1, or N members whose initial fluid positions differ by a seeded
   /// offset of up to `perturbation` dx (discretisation.perturbation, _seed = m + 1).
   int ensemble = 1;
@@ -61,7 +68,8 @@ struct SweepConfig {
 
 /// The scene overrides that make case `c` out of the base scene: bridge.opening_height and
 /// phases.`sediment_phase`.rho0, written so that they read back exactly, each further axis's
-/// value, and for an ensemble's member its perturbation (`perturbation` dx) and seed.
+/// value, the hb's inflow section if the sweep gives one, and for an ensemble's member its
+/// perturbation (`perturbation` dx) and seed.
 std::vector<std::string> sweep_case_overrides(const SweepCase& c, const std::string& sediment_phase,
                                               Real perturbation = 1e-3,
                                               const std::vector<SweepAxis>& axes = {});

@@ -31,6 +31,10 @@ add_test(NAME "cli: scour_sweep --ensemble 2: members by seed, ensemble.csv mean
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_scour_sweep_ensemble.sh $<TARGET_FILE:scour_sweep> ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scour_sweep_ensemble)
 set_tests_properties("cli: scour_sweep --ensemble 2: members by seed, ensemble.csv mean and standard deviation"
   PROPERTIES LABELS cli ENVIRONMENT OMP_NUM_THREADS=1 TIMEOUT 300)
+add_test(NAME "cli: scour_sweep over the near field: an inflow section per opening height feeds its cases; mismatched, missing or overridden inflows refused"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_scour_sweep_inflows.sh $<TARGET_FILE:scour_sweep> ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scour_sweep_inflows)
+set_tests_properties("cli: scour_sweep over the near field: an inflow section per opening height feeds its cases; mismatched, missing or overridden inflows refused"
+  PROPERTIES LABELS cli ENVIRONMENT OMP_NUM_THREADS=1 TIMEOUT 180)
 # Needs root and slurm-wlm + munge (scripts/install_deps.sh): it starts a private one-node cluster.
 add_test(NAME "cli: scour_sweep under Slurm: job array, dependent merge; a time limit resumes, merged sweep.csv equals the uninterrupted"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_scour_sweep_slurm.sh $<TARGET_FILE:scour_sweep> ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scour_sweep_slurm)

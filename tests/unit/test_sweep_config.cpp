@@ -2,6 +2,8 @@
 // that protect it.
 #include <catch2/catch.hpp>
 #include <common/bridge_template.hpp>
+#include <filesystem>
+#include <fstream>
 #include <sph/scene/config.hpp>
 #include <string>
 #include <sweep/sweep_config.hpp>
@@ -170,4 +172,56 @@ TEST_CASE("sweep file: a bad axis names its key and place", "[sweep]") {
   CHECK_THAT(error_of("axes = [1]\n"), Contains("key 'axes': wrong type"));
   CHECK_THAT(error_of("set = [\"a.b=3\"]\n" + head + "key = \"a.b\"\nvalues = [1]\n"),
              Contains("key 'set[0]'") && Contains("sets the key of axes[0]"));
+}
+
+TEST_CASE("sweep file: an inflow section per opening height for the near field", "[sweep]") {
+  using Catch::Contains;
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "libsph_sweep_inflows";
+  fs::create_directories(dir / "sections");
+  for (const char* name : {"hb03.csv", "hb05.csv"})
+    std::ofstream(dir / "sections" / name) << "time_s,depth_m,velocity_m_per_s\n0,1.0,0\n";
+  const std::string source = (dir / "sweep.toml").string();
+  const std::string text = kAxes + "inflows = [\"sections/hb03.csv\", \"" +
+                           (dir / "sections" / "hb05.csv").string() + "\"]\n";
+  const auto cfg = parse_sweep_config(text, source);
+  const std::string a = (dir / "sections" / "hb03.csv").string();
+  const std::string b = (dir / "sections" / "hb05.csv").string();
+  CHECK(cfg.inflows == std::vector<std::string>{a, b});  // relative: from the sweep file's folder
+  const auto cases = cfg.cases();                        // densities outer: hb 0.3, 0.5, 0.3, 0.5
+  REQUIRE(cases.size() == 4);
+  CHECK(cases[0].inflow == a);
+  CHECK(cases[1].inflow == b);
+  CHECK(cases[2].inflow == a);
+  CHECK(cases[3].inflow == b);
+  CHECK(cases[1].folder == "case_1_hb0.5_rho1800");  // the inflow follows hb: no folder part
+  const auto set = sweep_case_overrides(cases[1], "sand");
+  CHECK(set == std::vector<std::string>{"bridge.opening_height=0.5", "phases.sand.rho0=1800.0",
+                                        "bridge.inflow=\"" + b + "\""});
+  // Without inflows the cases keep the scene's.
+  CHECK(parse_sweep_config(kAxes, source).cases()[0].inflow.empty());
+  const auto error = [&](const std::string& t) {
+    try {
+      parse_sweep_config(t, source);
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  CHECK_THAT(error(kAxes + "inflows = [\"sections/hb03.csv\"]\n"),
+             Contains("key 'inflows': 1 paths for 2 opening heights"));
+  CHECK_THAT(error(kAxes + "inflows = [\"sections/hb03.csv\", \"sections/none.csv\"]\n"),
+             Contains(":3: key 'inflows[1]': no such file") && Contains("none.csv") &&
+                 Contains("--record-section"));
+  CHECK_THAT(error(kAxes + "inflows = [\"sections/hb03.csv\", 3]\n"),
+             Contains("key 'inflows[1]': expected a section.csv path, got"));
+  CHECK_THAT(error(kAxes + "inflows = \"sections/hb03.csv\"\n"),
+             Contains("key 'inflows': wrong type"));
+  CHECK_THAT(error("sediment_densities = [1800]\ninflows = [\"sections/hb03.csv\"]\n"),
+             Contains("key 'inflows': needs 'opening_heights'"));
+  CHECK_THAT(error(text + "set = [\"bridge.inflow=\\\"x.csv\\\"\"]\n"),
+             Contains("key 'set[0]'") && Contains("'inflows' gives per opening height"));
+  CHECK_THAT(error(text + "[[axes]]\nkey = \"bridge.inflow\"\nvalues = [\"x.csv\"]\n"),
+             Contains("key 'axes[0].key': the inflow is given per opening height"));
+  fs::remove_all(dir);
 }
