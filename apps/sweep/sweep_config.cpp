@@ -212,8 +212,10 @@ class Reader {
       const auto* s = e.as_string();
       if (!s || s->get().empty())
         fail(&e, ek, fmt::format("expected a section.csv path, got {}", describe(e)));
+      // Absolute: the scene reads a relative bridge.inflow from its own folder, not this one's.
       fs::path path = s->get();
-      if (path.is_relative()) path = (fs::path(source_).parent_path() / path).lexically_normal();
+      if (path.is_relative()) path = fs::absolute(fs::path(source_).parent_path() / path);
+      path = path.lexically_normal();
       std::error_code ec;
       if (!fs::is_regular_file(path, ec))
         fail(&e, ek,

@@ -51,8 +51,9 @@ struct SweepConfig {
   std::vector<Real> opening_heights;
   std::vector<Real> sediment_densities;  ///< [kg/m^3] rho_s values, > 0 and <= 1e5; as above
   /// Per opening height, the section.csv that feeds the near field (bridge_scour
-  /// --record-section of a full run with that hb), paths resolved against the sweep file's
-  /// folder; empty = every case the base scene's bridge.inflow. Same length as opening_heights.
+  /// --record-section of a full run with that hb), absolute (relative ones are read from the
+  /// sweep file's folder); empty = every case the base scene's bridge.inflow. Same length as
+  /// opening_heights.
   std::vector<std::string> inflows;
   std::vector<SweepAxis> axes;    ///< further axes, in the file's order
   std::vector<std::string> sets;  ///< "key=value" scene overrides for every case

@@ -36,7 +36,10 @@ expect_refused "a missing section" "key 'inflows\[1\]': no such file" "$work/mis
 expect_refused "--set bridge.inflow beside inflows" "inflows" "$work/sweep.toml" \
   --set 'bridge.inflow="x.csv"'
 
-"$app" --config "$work/sweep.toml" --output "$out" --jobs 2 > "$work/log.txt" 2>&1 ||
+# From the sweep file's folder with relative paths: the sections are read from there, not from
+# the scene's folder (configs/), where a relative bridge.inflow would be looked for.
+app=$(realpath "$app")
+(cd "$work" && "$app" --config sweep.toml --output out --jobs 2 > log.txt 2>&1) ||
   { cat "$work/log.txt"; fail "the near-field sweep failed"; }
 /usr/bin/python3 - "$out" "$work/sections" <<'PY'
 import csv, json, os, sys
