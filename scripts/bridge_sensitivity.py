@@ -247,7 +247,10 @@ def plot_study(out):
     png = os.path.join(out, "sensitivity.png")
     try:
         plot_sensitivity.plot([plot_sensitivity.read_study(out)], png, plot_sensitivity.band_cm())
-    except ImportError as e:  # matplotlib missing: the table stands without its plot
+    except ValueError as e:  # no row finished yet: the table stands without its plot
+        print(f"bridge_sensitivity: no plot ({e})")
+        return
+    except ImportError as e:  # matplotlib missing: likewise
         print(f"bridge_sensitivity: no plot ({e}); scripts/install_deps.sh installs matplotlib")
         return
     print(f"bridge_sensitivity: wrote {png}")

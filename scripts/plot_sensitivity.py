@@ -54,16 +54,17 @@ def row_values(folder, name):
 
 
 def read_study(spec):
+    """(label, {row: values}) of a study folder; ValueError if it is missing or has no row yet."""
     folder, _, label = (spec, "", "") if os.path.isdir(spec) else spec.partition(":")
     if not os.path.isdir(folder):
-        sys.exit(f"plot_sensitivity: {folder}: no such study folder")
+        raise ValueError(f"{folder}: no such study folder")
     rows, summary = {}, None
     for name, _, _ in ROWS:
         vals, s = row_values(folder, name)
         if vals is not None:
             rows[name], summary = vals, s
     if not rows:
-        sys.exit(f"plot_sensitivity: {folder}: no row has a summary.json yet")
+        raise ValueError(f"{folder}: no row has a summary.json yet")
     if not label:
         label = f"dx = {100.0 * summary.get('dx_m', float('nan')):g} cm"
         build = summary.get("git_hash", "")
@@ -93,7 +94,7 @@ def plot(studies, out, band):
     y = {n: len(names) - 1 - i for i, n in enumerate(names)}
     height = max(3.5, 0.45 * len(names) + 1.8)  # [in]
     fig, axes = plt.subplots(1, len(REPORT), figsize=(13, height), sharey=True)
-    shift = 0.32 / max(1, len(studies) - 1) if len(studies) > 1 else 0.0
+    shift = 0.32 / (len(studies) - 1) if len(studies) > 1 else 0.0
     for j, (label, rows) in enumerate(studies):
         c = COLOURS[j % len(COLOURS)]
         dy = (len(studies) - 1) / 2.0 * shift - j * shift
@@ -141,7 +142,10 @@ def main():
                    help=f"half-widths [cm] of the band around the default at 1.8, 5, 10 s (default {BAND_CM})")
     args = p.parse_args()
     band = band_cm(args.band)
-    studies = [read_study(s) for s in args.studies]
+    try:
+        studies = [read_study(s) for s in args.studies]
+    except ValueError as e:
+        sys.exit(f"plot_sensitivity: {e}")
     plot(studies, args.out, band)
     print(f"plot_sensitivity: wrote {args.out} ({len(studies)} {'study' if len(studies) == 1 else 'studies'})")
 

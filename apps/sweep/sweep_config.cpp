@@ -147,8 +147,7 @@ class Reader {
   }
 
   /// The optional array of "key=value" strings; none may set a key of `axes`.
-  std::vector<std::string> sets(std::string_view key, const std::vector<SweepAxis>& axes,
-                                bool has_inflows) {
+  std::vector<std::string> sets(std::string_view key, const std::vector<SweepAxis>& axes) {
     const std::string k(key);
     const std::string what = "an array of \"key=value\" strings, e.g. [\"time.end=2.0\"]";
     const toml::node* n = root_.get(key);
@@ -179,7 +178,7 @@ class Reader {
           fail(&e, ek,
                fmt::format("\"{}\" sets the key of axes[{}]; list its values there instead", text,
                            q));
-      if (has_inflows && path == kInflowKey)
+      if (path == kInflowKey && root_.get("inflows"))
         fail(&e, ek,
              fmt::format("\"{}\" sets the inflow that 'inflows' gives per opening height", text));
       out.push_back(text);
@@ -190,18 +189,18 @@ class Reader {
   /// The optional inflow sections, one per opening height (`n_hb` of them), each an existing
   /// file; relative paths resolved against the sweep file's folder.
   std::vector<std::string> inflows(std::size_t n_hb) {
-    const std::string what = fmt::format(
-        "an array of {} section.csv paths, one per opening height (bridge_scour "
-        "--record-section of a full run with that hb)",
-        n_hb ? n_hb : 1);
     const toml::node* n = root_.get("inflows");
     if (!n) return {};
-    const toml::array* a = n->as_array();
-    if (!a) fail(n, "inflows", fmt::format("wrong type: expected {}, got {}", what, describe(*n)));
     if (n_hb == 0)
       fail(n, "inflows",
            "needs 'opening_heights': each inflow section belongs to the opening height at its "
            "place in that list");
+    const std::string what = fmt::format(
+        "an array of {} section.csv paths, one per opening height (bridge_scour "
+        "--record-section of a full run with that hb)",
+        n_hb);
+    const toml::array* a = n->as_array();
+    if (!a) fail(n, "inflows", fmt::format("wrong type: expected {}, got {}", what, describe(*n)));
     if (a->size() != n_hb)
       fail(n, "inflows",
            fmt::format("{} paths for {} opening heights; expected {}", a->size(), n_hb, what));
@@ -425,7 +424,7 @@ SweepConfig parse_sweep_config(std::string_view text, const std::string& source)
   cfg.sediment_densities = r.numbers("sediment_densities", "kg/m^3", 1e5);
   cfg.inflows = r.inflows(cfg.opening_heights.size());
   cfg.axes = r.axes();
-  cfg.sets = r.sets("set", cfg.axes, !cfg.inflows.empty());
+  cfg.sets = r.sets("set", cfg.axes);
   cfg.ensemble = r.integer("ensemble", 1, 1, 1000);
   cfg.perturbation = r.number("perturbation", cfg.perturbation, 0, 0.1, "dx");
   return cfg;
