@@ -7,12 +7,13 @@ marker) and the deepest point of the bed averaged over that second (open marker)
 study folder (e.g. dx = 4 cm and dx = 2 cm). The paper's value is the dashed line; the band around
 each study's default row is the difference two single runs can show by chance (--band, cm; by
 default 0.25 / 2.8 / 2.8 cm, two standard deviations of the difference of two runs of one row at
-dx = 4 cm, docs/bridge.md "What one run is worth"): a row outside it moved the scour. A row run as
+dx = 4 cm, docs/bridge.md "What one run is worth"; given once it holds for every study, given once
+per study it is each study's, in order): a row outside it moved the scour. A row run as
 an ensemble (folders ROW_m1 ... ROW_mN, --members) is plotted as the members' mean with their
 standard deviation as error bars.
 
   scripts/plot_sensitivity.py out/sensitivity_dx4:"dx = 4 cm" out/sensitivity_dx2:"dx = 2 cm" \
-      --out sensitivity.png
+      --band 0.25,2.8,2.8 --band 2.6,2.8,2.8 --out sensitivity.png
 
 A study folder's label defaults to "dx = X cm (build)" from its rows' summary.json.
 """
@@ -73,7 +74,7 @@ def read_study(spec):
 
 
 def band_cm(text=BAND_CM):
-    """The band's half-widths [cm] at the reporting times, from "a,b,c"."""
+    """The band's half-widths [cm] at the reporting times, from "a,b,c"; exits on bad input."""
     try:
         band = [float(v) for v in text.split(",")]
     except ValueError:
@@ -83,7 +84,18 @@ def band_cm(text=BAND_CM):
     return band
 
 
-def plot(studies, out, band):
+def study_bands(texts, n):
+    """One band per study from the --band values: none (the default), one (for all) or n."""
+    texts = texts or [BAND_CM]
+    if len(texts) not in (1, n):
+        sys.exit(f"plot_sensitivity: --band given {len(texts)} times for {n} "
+                 f"{'study' if n == 1 else 'studies'}: give it once "
+                 "(every study) or once per study")
+    bands = [band_cm(t) for t in texts]
+    return bands * n if len(bands) == 1 else bands
+
+
+def plot(studies, out, bands):
     import matplotlib  # here, not at the top: bad input is refused without the slow import
 
     matplotlib.use("Agg")
@@ -98,7 +110,7 @@ def plot(studies, out, band):
     for j, (label, rows) in enumerate(studies):
         c = COLOURS[j % len(COLOURS)]
         dy = (len(studies) - 1) / 2.0 * shift - j * shift
-        for ax, t, b in zip(axes, REPORT, band):
+        for ax, t, b in zip(axes, REPORT, bands[j]):
             d, _ = mean_std(rows.get("default", {}).get(KEYS[0], {}).get(t, []))
             if d is not None and b > 0:
                 ax.axvspan(d - b, d + b, color=c, alpha=0.10, lw=0)
@@ -138,15 +150,16 @@ def main():
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("studies", nargs="+", help="study folders (bridge_sensitivity.py --out), each as DIR or DIR:LABEL")
     p.add_argument("--out", required=True, help="PNG to write")
-    p.add_argument("--band", default=BAND_CM,
-                   help=f"half-widths [cm] of the band around the default at 1.8, 5, 10 s (default {BAND_CM})")
+    p.add_argument("--band", action="append",
+                   help="half-widths [cm] of the band around the default at 1.8, 5, 10 s, once for every "
+                        f"study or once per study in order (default {BAND_CM})")
     args = p.parse_args()
-    band = band_cm(args.band)
+    bands = study_bands(args.band, len(args.studies))
     try:
         studies = [read_study(s) for s in args.studies]
     except ValueError as e:
         sys.exit(f"plot_sensitivity: {e}")
-    plot(studies, args.out, band)
+    plot(studies, args.out, bands)
     print(f"plot_sensitivity: wrote {args.out} ({len(studies)} {'study' if len(studies) == 1 else 'studies'})")
 
 

@@ -3,8 +3,8 @@
 # known values: a row's 1 s means and time-averaged bed plotted in cm as summary.json gives them in
 # m; a row run as an ensemble (ROW_m1 ... ROW_m3) as the members' mean and sample standard
 # deviation, the same as the table's ensemble line; a row still running (checkpoints, no
-# summary.json) left out; the band's half-widths read and checked; bad input exits non-zero
-# naming the folder or flag and writes no plot.
+# summary.json) left out; the band's half-widths read and checked, once for every study or once
+# per study; bad input exits non-zero naming the folder or flag and writes no plot.
 set -euo pipefail
 src=$1 work=$2
 rm -rf "$work" && mkdir -p "$work"
@@ -35,8 +35,10 @@ PY
 $py "$src/scripts/bridge_sensitivity.py" --inflow "$work/in.csv" --out "$work/a" --table-only \
   --rows deck_0.1 --members 3 > "$work/table.txt"
 test -s "$work/a/sensitivity.png" || { echo "FAIL: bridge_sensitivity wrote no sensitivity.png"; exit 1; }
-# two studies side by side
+# two studies side by side, one band for both and one band each
 $py "$src/scripts/plot_sensitivity.py" "$work/a:dx = 4 cm" "$work/b" --out "$work/two.png" > /dev/null
+$py "$src/scripts/plot_sensitivity.py" "$work/a" "$work/b" --band 0.25,2.8,2.8 --band 2.6,2.8,2.8 \
+  --out "$work/two_bands.png" > /dev/null
 expect_fail() {  # expect_fail MESSAGE ARGS...: exit non-zero, MESSAGE on stderr, no plot
   local msg=$1; shift
   rm -f "$work/bad.png"
@@ -50,6 +52,8 @@ expect_fail "empty: no row has a summary.json yet" "$work/empty"
 expect_fail "nowhere: no such study folder" "$work/nowhere"
 expect_fail "band 1,2: give 3 half-widths" "$work/a" --band 1,2
 expect_fail "band 1,-2,3: give 3 half-widths" "$work/a" --band 1,-2,3
+expect_fail "band given 2 times for 1 study:" "$work/a" --band 1,2,3 --band 1,2,3
+expect_fail "band given 2 times for 3 studies" "$work/a" "$work/b" "$work/a" --band 1,2,3 --band 1,2,3
 $py - "$src" "$work" <<'PY'
 import os, statistics, sys
 src, work = sys.argv[1:3]
@@ -77,7 +81,13 @@ if "4.00 +- 1.00" not in table or "mean +- std of 3 members" not in table:
     bad.append("the table's ensemble line is not the plot's 4.00 +- 1.00 cm at 5 s:\n" + table)
 if ps.band_cm("0.25,2.8,2.8") != [0.25, 2.8, 2.8]:
     bad.append("band not read")
-for png in ("a/sensitivity.png", "two.png"):
+if ps.study_bands(None, 2) != [[0.25, 2.8, 2.8]] * 2:
+    bad.append(f"default bands {ps.study_bands(None, 2)}")
+if ps.study_bands(["1,2,3"], 2) != [[1, 2, 3]] * 2:
+    bad.append("one --band is not every study's")
+if ps.study_bands(["1,2,3", "4,5,6"], 2) != [[1, 2, 3], [4, 5, 6]]:
+    bad.append("two --band values are not the two studies' in order")
+for png in ("a/sensitivity.png", "two.png", "two_bands.png"):
     if os.path.getsize(os.path.join(work, png)) < 5000:
         bad.append(f"{png} is too small to hold the plot")
 if bad:
