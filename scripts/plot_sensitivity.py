@@ -13,7 +13,7 @@ an ensemble (folders ROW_m1 ... ROW_mN, --members) is plotted as the members' me
 standard deviation as error bars.
 
   scripts/plot_sensitivity.py out/sensitivity_dx4:"dx = 4 cm" out/sensitivity_dx2:"dx = 2 cm" \
-      --band 0.25,2.8,2.8 --band 2.6,2.8,2.8 --out sensitivity.png
+      --band 0.25,2.8,2.8 --band 3.8,2.8,2.8 --out sensitivity.png
 
 A study folder's label defaults to "dx = X cm (build)" from its rows' summary.json.
 """
