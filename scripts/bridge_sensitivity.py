@@ -246,7 +246,7 @@ def plot_study(out):
 
     png = os.path.join(out, "sensitivity.png")
     try:
-        plot_sensitivity.plot([plot_sensitivity.read_study(out)], png, [plot_sensitivity.band_cm()])
+        plot_sensitivity.plot([plot_sensitivity.read_study(out)], png, plot_sensitivity.study_bands(None, 1))
     except ValueError as e:  # no row finished yet: the table stands without its plot
         print(f"bridge_sensitivity: no plot ({e})")
         return

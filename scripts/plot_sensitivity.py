@@ -74,25 +74,37 @@ def read_study(spec):
 
 
 def band_cm(text=BAND_CM):
-    """The band's half-widths [cm] at the reporting times, from "a,b,c"; exits on bad input."""
+    """The band's half-widths [cm] at the reporting times, from "a,b,c"; ValueError on bad input."""
     try:
         band = [float(v) for v in text.split(",")]
     except ValueError:
         band = []
     if len(band) != len(REPORT) or any(not b >= 0 for b in band):
-        sys.exit(f"plot_sensitivity: --band {text}: give {len(REPORT)} half-widths >= 0 [cm], comma-separated")
+        raise ValueError(f"--band {text}: give {len(REPORT)} half-widths >= 0 [cm], comma-separated")
     return band
 
 
 def study_bands(texts, n):
-    """One band per study from the --band values: none (the default), one (for all) or n."""
+    """One band per study from the --band values: none (the default), one (for all) or n;
+    ValueError otherwise."""
     texts = texts or [BAND_CM]
     if len(texts) not in (1, n):
-        sys.exit(f"plot_sensitivity: --band given {len(texts)} times for {n} "
+        raise ValueError(f"--band given {len(texts)} times for {n} "
                  f"{'study' if n == 1 else 'studies'}: give it once "
                  "(every study) or once per study")
     bands = [band_cm(t) for t in texts]
     return bands * n if len(bands) == 1 else bands
+
+
+def default_spans(studies, bands):
+    """The band drawn around each study's default row: (study, time, low, high) [cm]."""
+    spans = []
+    for j, (_, rows) in enumerate(studies):
+        for t, b in zip(REPORT, bands[j]):
+            d, _ = mean_std(rows.get("default", {}).get(KEYS[0], {}).get(t, []))
+            if d is not None and b > 0:
+                spans.append((j, t, d - b, d + b))
+    return spans
 
 
 def plot(studies, out, bands):
@@ -106,14 +118,13 @@ def plot(studies, out, bands):
     y = {n: len(names) - 1 - i for i, n in enumerate(names)}
     height = max(3.5, 0.45 * len(names) + 1.8)  # [in]
     fig, axes = plt.subplots(1, len(REPORT), figsize=(13, height), sharey=True)
+    for j, t, lo, hi in default_spans(studies, bands):
+        axes[REPORT.index(t)].axvspan(lo, hi, color=COLOURS[j % len(COLOURS)], alpha=0.10, lw=0)
     shift = 0.32 / (len(studies) - 1) if len(studies) > 1 else 0.0
     for j, (label, rows) in enumerate(studies):
         c = COLOURS[j % len(COLOURS)]
         dy = (len(studies) - 1) / 2.0 * shift - j * shift
-        for ax, t, b in zip(axes, REPORT, bands[j]):
-            d, _ = mean_std(rows.get("default", {}).get(KEYS[0], {}).get(t, []))
-            if d is not None and b > 0:
-                ax.axvspan(d - b, d + b, color=c, alpha=0.10, lw=0)
+        for ax, t in zip(axes, REPORT):
             for n, vals in rows.items():
                 m, sd = mean_std(vals[KEYS[0]][t])
                 if m is None:
@@ -154,8 +165,8 @@ def main():
                    help="half-widths [cm] of the band around the default at 1.8, 5, 10 s, once for every "
                         f"study or once per study in order (default {BAND_CM})")
     args = p.parse_args()
-    bands = study_bands(args.band, len(args.studies))
     try:
+        bands = study_bands(args.band, len(args.studies))
         studies = [read_study(s) for s in args.studies]
     except ValueError as e:
         sys.exit(f"plot_sensitivity: {e}")

@@ -87,6 +87,15 @@ if ps.study_bands(["1,2,3"], 2) != [[1, 2, 3]] * 2:
     bad.append("one --band is not every study's")
 if ps.study_bands(["1,2,3", "4,5,6"], 2) != [[1, 2, 3], [4, 5, 6]]:
     bad.append("two --band values are not the two studies' in order")
+# the drawn bands: study a's default 1 / 10 / 9 cm with 0.25 / 2.8 / 2.8, study b's 2 / 11 / 9 cm
+# with 2.6 / 0 / 1 (a zero half-width draws nothing)
+spans = ps.default_spans([ps.read_study(os.path.join(work, d)) for d in ("a", "b")],
+                         ps.study_bands(["0.25,2.8,2.8", "2.6,0,1"], 2))
+want = [(0, "1.8", 0.75, 1.25), (0, "5", 7.2, 12.8), (0, "10", 6.2, 11.8),
+        (1, "1.8", -0.6, 4.6), (1, "10", 8.0, 10.0)]
+if len(spans) != len(want) or any(g[:2] != w[:2] or abs(g[2] - w[2]) > 1e-9 or abs(g[3] - w[3]) > 1e-9
+                                  for g, w in zip(spans, want)):
+    bad.append(f"default bands drawn {spans}, want {want}")
 for png in ("a/sensitivity.png", "two.png", "two_bands.png"):
     if os.path.getsize(os.path.join(work, png)) < 5000:
         bad.append(f"{png} is too small to hold the plot")
