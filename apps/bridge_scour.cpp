@@ -156,7 +156,9 @@ int run(const sph::SceneConfig& cfg, const Options& opt, const K& kernel) {
     }
     const sph::MaxScour ms = sph::max_scour(bed, y0, win.from, win.to);
     const sph::MaxScour md = sph::max_scour(bed, y0, deck_x.from, deck_x.to);
-    const Vec2 f = sph::wall_force(sim.grid(), p, sim.kernel(), sim.model(), deck);
+    // The wall function of the evaluation just made (rough walls, the bed's log-law stress).
+    const auto* wf = sim.model().wall_function() ? &sim.wall_function() : nullptr;
+    const Vec2 f = sph::wall_force(sim.grid(), p, sim.kernel(), sim.model(), deck, wf);
     const Sample s{sim.time(),
                    ms.depth,
                    ms.x,
@@ -177,7 +179,7 @@ int run(const sph::SceneConfig& cfg, const Options& opt, const K& kernel) {
                s.under_deck.depth, s.under_deck.velocity, s.deck_scour, s.x_deck_scour});
     // Time-averaged bed shear over the window that ends at the next reporting time.
     sph::interphase_traction(sim.grid(), p, sim.kernel(), sim.model(), water, sand, b.x_start(),
-                             shear_bin, traction);
+                             shear_bin, traction, wf);
     for (std::size_t j = 0; j < kSlots; ++j) {
       if (!grid.used(j)) continue;
       if (s.t > grid.from[j] + 1e-9 && s.t <= grid.to[j] + 1e-9) {

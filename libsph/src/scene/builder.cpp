@@ -66,6 +66,7 @@ Model<2> make_model(const SceneConfig& cfg) {
                    ph.suspension_fraction > 0;
     r.suspension_fraction = ph.suspension_fraction;
     if (m.pore_phase >= 0) r.vand.mu_fluid = cfg.phases[m.pore_phase].dynamic_viscosity;
+    r.bed_roughness = Real(2.5) * ph.grain_diameter;
     r.shields = ph.erosion_threshold == "shields" && m.pore_phase >= 0;
     if (r.shields)
       r.shields_threshold = ShieldsThreshold::make(
@@ -79,6 +80,22 @@ Model<2> make_model(const SceneConfig& cfg) {
   m.boundary = cfg.numerics.boundary;
   m.pore_surface = cfg.numerics.pore_surface;
   m.implicit_viscous = implicit_phases(cfg, m);
+  m.bed_wall_function = cfg.numerics.bed_shear == BedShear::wall_function;
+  m.turbulence.closure = cfg.numerics.turbulence;
+  m.turbulence.sps = {cfg.numerics.smagorinsky_constant, m.dx};
+  Real depth = 0;  // the deepest block of a Newtonian phase (water) [m]
+  for (const auto& b : cfg.blocks) {
+    const int k = cfg.phase_index(b.phase);
+    if (k >= 0 && m.is_newtonian(k)) depth = std::max(depth, b.max[1] - b.min[1]);
+  }
+  m.turbulence.mixing.length_max =
+      cfg.numerics.mixing_length_max > 0 ? cfg.numerics.mixing_length_max : Real(0.09) * depth;
+  for (std::size_t k = 0; k < cfg.walls.size(); ++k)
+    if (cfg.walls[k].roughness > 0) {
+      const auto g = static_cast<std::size_t>(wall_group(cfg, k));
+      if (m.wall_roughness.size() <= g) m.wall_roughness.resize(g + 1, 0);
+      m.wall_roughness[g] = cfg.walls[k].roughness;
+    }
   return m;
 }
 

@@ -114,6 +114,12 @@ void read_numerics(const Context& ctx, toml::table& root, SceneConfig& cfg) {
            fmt::format("numerics.viscous_integration = \"{}\" needs numerics.viscosity_operator = "
                        "\"morris\" (the implicit solve is the Morris operator), got \"{}\"",
                        to_string(c.viscous_integration), to_string(c.viscosity_operator)));
+  if (c.bed_shear == BedShear::wall_function && c.viscosity_operator != ViscosityOperator::morris)
+    t.fail("bed_shear",
+           fmt::format("numerics.bed_shear = \"wall_function\" needs numerics.viscosity_operator "
+                       "= \"morris\" (the wall function replaces the Morris pair viscosity "
+                       "between water and bed), got \"{}\"",
+                       to_string(c.viscosity_operator)));
 }
 
 void read_phases(const Context& ctx, toml::table& root, SceneConfig& cfg) {
@@ -272,6 +278,11 @@ void read_walls(const Context& ctx, toml::table& root, SceneConfig& cfg) {
     const bool has_min = entry.contains("min"), has_max = entry.contains("max");
     const bool has_radius = entry.contains("radius"), has_center = entry.contains("center");
     read_keys(t, "walls", &w, cfg);
+    if (w.roughness > 0 && cfg.numerics.boundary != BoundaryMethod::adami)
+      t.fail("roughness",
+             fmt::format("{}.roughness = {} m needs numerics.boundary = \"adami\" (the log-law "
+                         "wall function reads the dummy particles' wall normals), got \"{}\"",
+                         path, num(w.roughness), to_string(cfg.numerics.boundary)));
     // The resolved configuration keeps the keys of the shape only (its defaults written back).
     const bool circle = w.shape == WallShape::circle;
     // A key of the other shape would be ignored: say so instead of building a different wall.

@@ -32,7 +32,9 @@ void add_wall(Particles<2>& p, const Model<2>& model, const Vec2& x, const Vec2&
 
 void enable_model_fields(const Model<2>& model, Particles<2>& p) {
   if (model.viscous() && model.viscosity == ViscosityOperator::strain_rate) p.enable_stress();
+  if (model.turbulence.on()) p.enable_apparent_viscosity(FieldRole::persistent);
   if (model.non_newtonian()) p.enable_apparent_viscosity();
+  if (model.wall_function()) p.enable_bed_shear();
   for (std::size_t k = 0; k < model.rheology.size(); ++k)
     if (model.is_sediment(static_cast<int>(k))) p.enable_effective_pressure();
   if (model.boundary == BoundaryMethod::adami) p.enable_wall_velocity();

@@ -279,6 +279,39 @@ std::vector<KeySpec> keys_before_phases() {
                   "1.5 dx (suspended) not counted, or the highest sediment grain of the column "
                   "(the model before issue 14). docs/theory.md section 11",
        .store = to_method(&N::pore_surface)},
+      {.table = "numerics",
+       .name = "turbulence",
+       .type = K::choice,
+       .choices = choices_of<Turbulence>(),
+       .meaning = "eddy viscosity of the Newtonian phases: none (laminar), Smagorinsky's "
+                  "sub-particle-scale closure nu_t = (C_s dx)^2 \\|S\\| (Dalrymple & Rogers "
+                  "2006), or the mixing length nu_t = min(kappa d, l_max)^2 \\|S\\| with d the "
+                  "distance to the nearest wall or bed. docs/theory.md section 15",
+       .store = to_method(&N::turbulence)},
+      {.table = "numerics",
+       .name = "smagorinsky_constant",
+       .def = 0.12,
+       .range = left_open(0, 1),
+       .meaning = "C_s of `turbulence = \"sps\"`",
+       .store = to(&N::smagorinsky_constant)},
+      {.table = "numerics",
+       .name = "mixing_length_max",
+       .unit = "m",
+       .def = 0.0,
+       .range = closed(0, 1e3),
+       .meaning = "the cap l_max of the mixing length kappa d (`turbulence = \"mixing_length\"`); "
+                  "0: 0.09 times the depth of the deepest block of a Newtonian phase",
+       .store = to(&N::mixing_length_max)},
+      {.table = "numerics",
+       .name = "bed_shear",
+       .type = K::choice,
+       .choices = choices_of<BedShear>(),
+       .meaning = "the shear stress the water exerts on a saturated sediment bed: the pair "
+                  "viscosity across the interface (laminar), or the rough-wall log law at the "
+                  "bed surface with k_s = 2.5 `grain_diameter`, applied to the surface grains and "
+                  "opposite on the water (it replaces the pair viscosity between water and bed; "
+                  "needs `viscosity_operator = \"morris\"`). docs/theory.md section 15",
+       .store = to_method(&N::bed_shear)},
   };
 }
 

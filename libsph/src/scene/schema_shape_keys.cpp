@@ -108,6 +108,15 @@ std::vector<KeySpec> shape_keys() {
        .def = Vec2(0, 0),
        .meaning = "prescribed wall velocity (moving lid, Couette flow)",
        .store = to(&WallConfig::velocity)},
+      {.table = "walls",
+       .name = "roughness",
+       .unit = "m",
+       .def = 0.0,
+       .range = closed(0, 1),
+       .meaning = "equivalent sand roughness k_s: > 0 replaces the wall's pair viscosity with "
+                  "the fluid by the rough-wall log-law shear stress u* = 0.41 u / ln(30 y / k_s) "
+                  "(needs `numerics.boundary = \"adami\"`); 0: no-slip. docs/theory.md section 15",
+       .store = to(&WallConfig::roughness)},
       // [[gates]]
       {.table = "gates",
        .name = "min",

@@ -8,6 +8,9 @@
 ///   v_ghost = v_w - (v~ - v_w) d_w / d~,   d~ = sum_f W_wf (distance of f from the surface) /
 ///   sum_f W_wf,
 /// with d~ >= dx/2, so that the velocity vanishes on the wall surface (docs/theory.md).
+/// A rough wall (Model::roughness > 0) is free-slip instead: its ghost velocity takes the fluid's
+/// tangential velocity and extrapolates only the normal part (its shear stress is the log law's,
+/// terms/wall_function.hpp).
 /// Walls move at their prescribed velocity (a_w = 0). Each wall particle takes the phase of its
 /// nearest fluid neighbour as its reference phase (density and mass from that phase's EOS).
 /// Negative wall pressures are clipped at 0 so that fluid leaving a wall is not sucked back
@@ -75,7 +78,15 @@ void dummy_wall_state(const CellGrid<D>& grid, Particles<D>& p, const K& W, cons
         p.rho[i] = eos.density(pw);
         const bool has_normal = n_i.squaredNorm() > 0;
         const Real ratio = has_normal ? no_slip_ratio(d_i, sd / sw, model.dx) : Real(1);
-        p.vw[i] = p.v[i] - ratio * (svw / sw - p.v[i]);
+        const Vec<D> rel = svw / sw - p.v[i];
+        if (model.roughness(p.group[i]) > 0 && has_normal) {
+          // A rough wall (terms/wall_function.hpp): free-slip for the viscous terms, the ghost
+          // keeps the fluid's tangential velocity and extrapolates only the normal part.
+          const Vec<D> rel_n = rel.dot(n_i) * n_i;
+          p.vw[i] = p.v[i] + (rel - rel_n) - ratio * rel_n;
+        } else {
+          p.vw[i] = p.v[i] - ratio * rel;
+        }
         p.wall_ratio[i] = ratio;
       } else {
         p.p[i] = 0;

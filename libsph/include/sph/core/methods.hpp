@@ -26,6 +26,13 @@ enum class OpenBoundaryType { inflow, outflow };
 /// The bed surface of the column pore-pressure model: the top of the contiguous bed (suspended
 /// grains above a gap do not count), or the highest sediment particle of the column.
 enum class PoreSurface { contiguous, highest };
+/// The eddy viscosity of the Newtonian phases: none (laminar), the Smagorinsky sub-particle-scale
+/// closure, or Prandtl's mixing length with the distance to the nearest wall or bed
+/// (terms/eddy_viscosity.hpp).
+enum class Turbulence { none, sps, mixing_length };
+/// The shear stress the water exerts on a sediment bed: the pair viscosity across the interface
+/// (laminar), or the rough-wall log law at the bed surface (terms/wall_function.hpp).
+enum class BedShear { laminar, wall_function };
 
 /// The scene-file name of each method, the default first: the one table both ways (the reader's
 /// allowed values, to_string, the docs).
@@ -74,6 +81,17 @@ constexpr auto method_names(OpenBoundaryType) {
 constexpr auto method_names(PoreSurface) {
   return std::array{std::pair{std::string_view("contiguous"), PoreSurface::contiguous},
                     std::pair{std::string_view("highest"), PoreSurface::highest}};
+}
+
+constexpr auto method_names(Turbulence) {
+  return std::array{std::pair{std::string_view("none"), Turbulence::none},
+                    std::pair{std::string_view("sps"), Turbulence::sps},
+                    std::pair{std::string_view("mixing_length"), Turbulence::mixing_length}};
+}
+
+constexpr auto method_names(BedShear) {
+  return std::array{std::pair{std::string_view("laminar"), BedShear::laminar},
+                    std::pair{std::string_view("wall_function"), BedShear::wall_function}};
 }
 
 /// A method's scene-file name ("?" for a value without one).

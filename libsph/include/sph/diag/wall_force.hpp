@@ -16,14 +16,16 @@
 #include <sph/model/model.hpp>
 #include <sph/neighbors/cell_grid.hpp>
 #include <sph/terms/viscous_stress.hpp>
+#include <sph/terms/wall_function.hpp>
 #include <vector>
 
 namespace sph {
 
-/// Acceleration of particle i due to neighbour j [m/s^2] in the momentum equation.
+/// Acceleration of particle i due to neighbour j [m/s^2] in the momentum equation. `wf`: the
+/// wall function of the evaluation (scenes with one), whose cut pairs have no pair viscosity.
 template <int D, class K>
 Vec<D> pair_acceleration(const Particles<D>& p, const K& W, const Model<D>& model, Index i, Index j,
-                         const Vec<D>& xij, Real r) {
+                         const Vec<D>& xij, Real r, const WallFunctionState<D>* wf = nullptr) {
   const Real F = W.grad_factor(r);
   const Vec<D> gW = F * xij;
   const Real inv_rr = 1 / (p.rho[i] * p.rho[j]);
@@ -35,7 +37,9 @@ Vec<D> pair_acceleration(const Particles<D>& p, const K& W, const Model<D>& mode
     const bool apparent = p.has_apparent_viscosity();
     const Real mui = apparent ? p.eta[i] : model.mu[p.phase[i]];
     const Real muj = !p.is_fluid(j) ? mui : apparent ? p.eta[j] : model.mu[p.phase[j]];
-    const Real mu_pair = pair_viscosity(mui, muj);
+    Real mu_pair = pair_viscosity(mui, muj);
+    if (p.is_wall(j) && model.roughness(p.group[j]) > 0) mu_pair = 0;
+    if (wf && !wf->side.empty() && wf->side[i] * wf->side[j] < 0) mu_pair = 0;
     acc += (p.m[j] * mu_pair * inv_rr * F * r * r / (r * r + model.eta2())) *
            (p.v[i] - viscous_velocity(p, j));
   }
@@ -51,16 +55,19 @@ Vec<D> pair_acceleration(const Particles<D>& p, const K& W, const Model<D>& mode
   return acc;
 }
 
-/// Force of the fluid on the wall particles of `group` [N/m in 2D].
+/// Force of the fluid on the wall particles of `group` [N/m in 2D]; a rough wall's log-law force
+/// (the reaction -F_s of its surface particles) from `wf`, the evaluation's wall function.
 template <int D, class K>
 Vec<D> wall_force(const CellGrid<D>& grid, const Particles<D>& p, const K& W, const Model<D>& model,
-                  std::int32_t group) {
+                  std::int32_t group, const WallFunctionState<D>* wf = nullptr) {
   Vec<D> force = Vec<D>::Zero();
   for (Index i = 0; i < p.size(); ++i) {
+    if (wf && p.is_wall(i) && p.group[i] == group && !wf->weight.empty() && wf->weight[i] > 0)
+      force -= wf->force[i];
     if (!p.is_fluid(i)) continue;
     grid.for_each_neighbor(p.x, i, [&](Index j, const Vec<D>& xij, Real r) {
       if (p.is_fluid(j) || p.group[j] != group) return;
-      force -= p.m[i] * pair_acceleration(p, W, model, i, j, xij, r);  // the reaction on j
+      force -= p.m[i] * pair_acceleration(p, W, model, i, j, xij, r, wf);  // the reaction on j
     });
   }
   return force;
@@ -71,9 +78,16 @@ Vec<D> wall_force(const CellGrid<D>& grid, const Particles<D>& p, const K& W, co
 template <int D, class K>
 void interphase_traction(const CellGrid<D>& grid, const Particles<D>& p, const K& W,
                          const Model<D>& model, int from, int on, Real x0, Real bin,
-                         std::vector<Vec<D>>& out) {
+                         std::vector<Vec<D>>& out, const WallFunctionState<D>* wf = nullptr) {
   std::fill(out.begin(), out.end(), Vec<D>::Zero());
   const auto n = static_cast<Real>(out.size());
+  // The bed's wall function: its surface grains of phase `on` take -F_s from the water.
+  if (wf && !wf->weight.empty())
+    for (Index j = 0; j < p.size(); ++j) {
+      if (!p.is_fluid(j) || p.phase[j] != on || wf->weight[j] <= 0) continue;
+      const Real s = (p.x[j][0] - x0) / bin;
+      if (s >= 0 && s < n) out[static_cast<std::size_t>(s)] -= wf->force[j] / bin;
+    }
   for (Index i = 0; i < p.size(); ++i) {
     if (!p.is_fluid(i) || p.phase[i] != from) continue;
     grid.for_each_neighbor(p.x, i, [&](Index j, const Vec<D>& xij, Real r) {
@@ -81,7 +95,7 @@ void interphase_traction(const CellGrid<D>& grid, const Particles<D>& p, const K
       const Real s = (p.x[j][0] - x0) / bin;
       if (!(s >= 0 && s < n)) return;
       out[static_cast<std::size_t>(s)] -=
-          (p.m[i] / bin) * pair_acceleration(p, W, model, i, j, xij, r);
+          (p.m[i] / bin) * pair_acceleration(p, W, model, i, j, xij, r, wf);
     });
   }
 }

@@ -54,13 +54,30 @@ inline Real acoustic_limit(const FluidMaxima& m, Real h, const TimeStepControl& 
   return c.cfl * h / (m.c + std::sqrt(m.v2));
 }
 
+/// The largest kinematic viscosity eta_i / rho_i [m^2/s] of the explicitly integrated particles of
+/// the turbulent phases (their eddy viscosity, terms/turbulent_viscosity.hpp); 0 in a laminar
+/// scene.
+template <int D>
+Real turbulent_kinematic_viscosity(const Particles<D>& p, const Model<D>& model) {
+  if (!model.turbulence.on() || !p.has_apparent_viscosity()) return 0;
+  Real nu = 0;
+  const Index n = p.size();
+#pragma omp parallel for schedule(static) reduction(max : nu)
+  for (Index i = 0; i < n; ++i)
+    if (p.is_fluid(i) && model.is_turbulent(p.phase[i]) && !model.is_implicit(p.phase[i]))
+      nu = std::max(nu, p.eta[i] / p.rho[i]);
+  return nu;
+}
+
 template <int D>
 StepLimit next_time_step(const Particles<D>& p, const Model<D>& model, const TimeStepControl& c) {
   if (c.fixed) return {c.dt_fixed, DtLimit::fixed};
   const FluidMaxima m = fluid_maxima(p, model);
   const Real a2 = m.a2;
   const Real inf = std::numeric_limits<Real>::infinity();
-  const Real nu = model.explicit_kinematic_viscosity();  // implicit phases do not limit dt
+  // Implicit phases do not limit dt; an eddy viscosity does, as large as it is now.
+  const Real nu =
+      std::max(model.explicit_kinematic_viscosity(), turbulent_kinematic_viscosity(p, model));
   StepLimit s{acoustic_limit(m, model.h, c), DtLimit::cfl};
   const Real dtf = a2 > 0 ? c.force * std::sqrt(model.h / std::sqrt(a2)) : inf;
   if (dtf < s.dt) s = {dtf, DtLimit::force};

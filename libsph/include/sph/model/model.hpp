@@ -9,6 +9,8 @@
 #include <sph/core/types.hpp>
 #include <sph/eos/tait.hpp>
 #include <sph/rheology/constitutive_models.hpp>
+#include <sph/rheology/eddy_viscosity.hpp>
+#include <sph/rheology/log_law.hpp>
 #include <sph/rheology/shields.hpp>
 #include <sph/rheology/vand_suspension.hpp>
 #include <variant>
@@ -30,6 +32,9 @@ struct PhaseRheology {
   /// The surface-erosion threshold (erosion_threshold = "shields", scenes with pore water).
   bool shields = false;
   ShieldsThreshold shields_threshold;
+  /// [m] equivalent sand roughness k_s = 2.5 d50 of the bed's surface for the wall function
+  /// (Model::bed_wall_function; Nikuradse's k_s of a flat sand bed)
+  Real bed_roughness = 0;
 
   /// True if the model needs the per-particle apparent viscosity (HBP).
   bool per_particle() const noexcept {
@@ -47,6 +52,15 @@ struct PhaseRheology {
   Real eta_max() const noexcept {
     return std::visit([](const auto& m) { return m.eta_max(); }, law);
   }
+};
+
+/// The eddy viscosity of the Newtonian phases ([numerics] turbulence;
+/// terms/turbulent_viscosity.hpp).
+struct TurbulenceModel {
+  Turbulence closure = Turbulence::none;
+  Smagorinsky sps;      ///< closure = sps (its delta is the model's dx)
+  MixingLength mixing;  ///< closure = mixing_length
+  bool on() const noexcept { return closure != Turbulence::none; }
 };
 
 template <int D>
@@ -69,6 +83,14 @@ struct Model {
   /// Per phase: 1 if its viscous term is integrated implicitly (terms/implicit_viscosity.hpp), 0
   /// if explicitly. Sized with the phases; all 0 in explicit scenes.
   std::vector<Real> implicit_viscous;
+  TurbulenceModel turbulence;  ///< the Newtonian phases' eddy viscosity; none by default
+  /// Equivalent sand roughness k_s [m] of the walls, by particle group; 0 (or a group past the
+  /// end): a smooth no-slip wall. A rough wall has no pair viscosity with the fluid and exerts
+  /// the log-law shear stress instead (terms/wall_function.hpp).
+  std::vector<Real> wall_roughness;
+  /// [numerics] bed_shear = "wall_function": the water's stress on the sediment beds is the log
+  /// law's at their surface (each sediment phase's bed_roughness), not the pair viscosity.
+  bool bed_wall_function = false;
   static constexpr Real h_ratio_max = 1.1;  ///< evolving h is clamped to [h / 1.1, 1.1 h]
 
   /// Appends a phase, explicitly integrated, and returns its index: `mu` [Pa s] is the viscosity
@@ -87,6 +109,26 @@ struct Model {
 
   /// True if phase k is a sediment (Drucker-Prager) phase.
   bool is_sediment(int k) const noexcept { return rheology[k].effective_pressure(); }
+  /// True if phase k is Newtonian (water): the phase a wall function samples.
+  bool is_newtonian(int k) const noexcept {
+    return std::holds_alternative<Newtonian>(rheology[k].law);
+  }
+  /// True if phase k carries the eddy viscosity: a Newtonian phase of a turbulent scene.
+  bool is_turbulent(int k) const noexcept { return turbulence.on() && is_newtonian(k); }
+  /// The roughness k_s [m] of the walls of particle group g (0: smooth).
+  Real roughness(std::int32_t g) const noexcept {
+    return g >= 0 && g < static_cast<std::int32_t>(wall_roughness.size()) ? wall_roughness[g] : 0;
+  }
+  /// True if any wall is rough.
+  bool rough_walls() const noexcept {
+    for (Real k : wall_roughness)
+      if (k > 0) return true;
+    return false;
+  }
+  /// True if a wall function runs: rough walls, or the log-law stress on saturated beds.
+  bool wall_function() const noexcept {
+    return rough_walls() || (bed_wall_function && saturated_sediment());
+  }
   /// True if a sediment phase sits in pore water (the effective pressure needs the pore model).
   bool saturated_sediment() const noexcept {
     if (pore_phase < 0) return false;

@@ -37,7 +37,9 @@ class Particles {
   std::vector<Real> eta;    ///< apparent dynamic viscosity [Pa s]  (non-Newtonian phases)
   std::vector<Real> p_eff;  ///< mean effective (skeleton) pressure [Pa]  (Drucker-Prager phases)
   std::vector<Real> h;      ///< per-particle smoothing length [m]  (evolving h)
-  std::vector<Vec<D>> vw;   ///< wall ghost velocity for no-slip [m/s] (dummy-particle walls)
+  /// Log-law shear stress on a surface particle of a rough wall or bed [Pa] (wall function)
+  std::vector<Real> tau_b;
+  std::vector<Vec<D>> vw;  ///< wall ghost velocity for no-slip [m/s] (dummy-particle walls)
   std::vector<Vec<D>>
       wall_normal;               ///< unit normal of the wall surface, into the fluid (dummy walls)
   std::vector<Real> wall_depth;  ///< distance of a wall particle behind the wall surface [m]
@@ -85,10 +87,11 @@ class Particles {
     enable(vw, "vw", vw_on_, "m/s");
   }
   bool has_stress() const noexcept { return tau_on_; }
-  /// Per-particle apparent viscosity, written to snapshots as "eta".
-  void enable_apparent_viscosity() {
+  /// Per-particle apparent viscosity, written to snapshots as "eta". Persistent (checkpointed) in
+  /// turbulent scenes, where the next step's viscous limit reads it.
+  void enable_apparent_viscosity(FieldRole role = FieldRole::scratch) {
     if (eta_on_) return;
-    reg_.add("eta", eta, FieldRole::scratch, true, "Pa s");
+    reg_.add("eta", eta, role, true, "Pa s");
     eta_on_ = true;
     resize_scratch();
   }
@@ -101,6 +104,14 @@ class Particles {
     resize_scratch();
   }
   bool has_effective_pressure() const noexcept { return peff_on_; }
+  /// The wall function's shear stress on each surface particle, written as "tau_b" (0 elsewhere).
+  void enable_bed_shear() {
+    if (taub_on_) return;
+    reg_.add("tau_b", tau_b, FieldRole::scratch, true, "Pa");
+    taub_on_ = true;
+    resize_scratch();
+  }
+  bool has_bed_shear() const noexcept { return taub_on_; }
   /// Per-particle smoothing length (evolving h), written as "h".
   void enable_smoothing_length() {
     if (h_on_) return;
@@ -230,6 +241,7 @@ class Particles {
     if (eta_on_) eta.resize(n, 0);
     if (peff_on_) p_eff.resize(n, 0);
     if (h_on_) h.resize(n, 0);
+    if (taub_on_) tau_b.resize(n, 0);
     if (vw_on_) {
       vw.resize(n, Vec<D>::Zero());
       wall_ratio.resize(n, 0);
@@ -239,7 +251,7 @@ class Particles {
   std::int32_t next_id_ = 0;  // the id of the next particle appended
   std::vector<Index> keep_;   // erase_if's kept indices
   bool tau_on_ = false, vw_on_ = false, eta_on_ = false, peff_on_ = false, h_on_ = false,
-       xref_on_ = false, avisc_on_ = false, carried_on_ = false, list_on_ = false;
+       xref_on_ = false, avisc_on_ = false, carried_on_ = false, list_on_ = false, taub_on_ = false;
 };
 
 }  // namespace sph

@@ -70,6 +70,14 @@ struct NumericsConfig {
   int viscous_picard_updates = 0;    ///< apparent-viscosity updates per step, [0, 5]
   /// "contiguous" | "highest": the bed surface of the column pore-pressure model (theory.md 11)
   PoreSurface pore_surface = PoreSurface::contiguous;
+  /// "none" | "sps" | "mixing_length": the Newtonian phases' eddy viscosity (theory.md 15)
+  Turbulence turbulence = Turbulence::none;
+  Real smagorinsky_constant = 0.12;  ///< [-] C_s of "sps", (0, 1]
+  /// [m] the cap of the mixing length kappa d, >= 0; 0: 0.09 times the depth of the scene's
+  /// deepest block of water (Escudier's 0.09 delta with the flow depth as delta)
+  Real mixing_length_max = 0;
+  /// "laminar" | "wall_function": the water's shear stress on sediment beds (theory.md 15)
+  BedShear bed_shear = BedShear::laminar;
   /// True if the stiff phases' viscous term may be integrated implicitly (any non-explicit choice).
   bool implicit_viscosity() const noexcept {
     return viscous_integration != ViscousIntegration::explicit_;
@@ -138,6 +146,9 @@ struct WallConfig {
   int layers = 0;             ///< [-] tank / circle wall thickness in particles; 0 = cover 2h
   bool open_top = true;       ///< tank without a lid
   Vec2 velocity{0, 0};        ///< [m/s] prescribed wall velocity (moving lid, Couette)
+  /// [m] equivalent sand roughness k_s, >= 0: > 0 replaces the wall's pair viscosity by the
+  /// rough-wall log-law stress (terms/wall_function.hpp); 0: no-slip
+  Real roughness = 0;
 };
 
 /// [[gates]]: a filled rectangle of wall particles removed when t >= remove_time.

@@ -15,7 +15,10 @@
 #include <sph/terms/continuity_momentum.hpp>
 #include <sph/terms/equation_of_state.hpp>
 #include <sph/terms/implicit_viscosity.hpp>
+#include <sph/terms/turbulent_viscosity.hpp>
 #include <sph/terms/viscous_stress.hpp>
+#include <sph/terms/wall_distance.hpp>
+#include <sph/terms/wall_function.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -25,9 +28,10 @@ namespace sph {
 /// Wall-clock seconds spent in each pass, accumulated over the run.
 struct PassTimes {
   double grid = 0, sort = 0, boundary = 0, rheology = 0, stress = 0, rates = 0, integrate = 0,
-         viscous_solve = 0;
+         viscous_solve = 0, turbulence = 0;
   double total() const noexcept {
-    return grid + sort + boundary + rheology + stress + rates + integrate + viscous_solve;
+    return grid + sort + boundary + rheology + stress + rates + integrate + viscous_solve +
+           turbulence;
   }
 };
 
@@ -56,6 +60,8 @@ class Simulation {
     if (grid_.uses_list()) p_.enable_neighbor_list();
     if (model_.saturated_sediment())
       pore_ = PorePressureColumns<D>(opt_.domain_min[0], opt_.domain_max[0], model_.dx, model_.h);
+    if (model_.turbulence.closure == Turbulence::mixing_length)
+      distance_ = WallDistance<D>(grid_min(opt_, open_), grid_max(opt_, open_), model_.dx);
     fill(p_, static_cast<const Model<D>&>(model_));
     open_.fill(p_, model_.eos, -model_.gravity[1], t_);
     control_ = opt_.step;
@@ -162,23 +168,41 @@ class Simulation {
       if (model_.evolving_h) update_smoothing_length(p_, model_);
       if (model_.boundary == BoundaryMethod::adami) dummy_wall_state(grid_, p_, W_, model_);
     });
+    // The wall function's stress first: the Shields gate reads it, the pair pass its cut.
+    const bool wall_function = model_.wall_function();
+    const bool saturated = model_.saturated_sediment();
+    // The bed's wall function reads the pore-pressure columns' bed surface (its normals).
+    const bool pore_first = wall_function && model_.bed_wall_function && saturated;
+    if (pore_first) timed(times_.rheology, [&] { pore_.update(p_, model_); });
+    if (wall_function)
+      timed(times_.turbulence, [&] {
+        wall_function_stress(grid_, p_, W_, model_, wall_function_, pore_first ? &pore_ : nullptr);
+      });
     const bool apparent = p_.has_apparent_viscosity();
     if (apparent)
       timed(times_.rheology, [&] {
-        const bool saturated = model_.saturated_sediment();
-        if (saturated) pore_.update(p_, model_);
+        if (saturated && !pore_first) pore_.update(p_, model_);
         apparent_viscosity(grid_, p_, W_, model_, saturated ? &pore_ : nullptr);
+      });
+    if (model_.turbulence.on())
+      timed(times_.turbulence, [&] {
+        if (model_.turbulence.closure == Turbulence::mixing_length)
+          distance_.update(p_, model_, wall_distance_);
+        turbulent_viscosity(grid_, p_, W_, model_, wall_distance_);
       });
     if (p_.has_stress()) timed(times_.stress, [&] { viscous_stress(grid_, p_, W_, model_); });
     timed(times_.rates, [&] {
       const bool general = pair_pass_is_general(model_, p_.has_stress());
+      const Real* side = wall_function && model_.bed_wall_function && apparent
+                             ? wall_function_.side.data()
+                             : nullptr;
       const auto rates = [&]<bool Apparent, bool Evolving>() {
         if (general)
           continuity_and_momentum<Apparent, Evolving, true>(grid_, p_, W_, model_, mu_carry_,
-                                                            &pair_workspace_);
+                                                            &pair_workspace_, side);
         else
           continuity_and_momentum<Apparent, Evolving, false>(grid_, p_, W_, model_, mu_carry_,
-                                                             &pair_workspace_);
+                                                             &pair_workspace_, side);
       };
       const bool evolving = model_.evolving_h;
       if (apparent && evolving)
@@ -190,7 +214,15 @@ class Simulation {
       else
         rates.template operator()<false, false>();
     });
+    if (wall_function)
+      timed(times_.turbulence,
+            [&] { add_wall_function_force(grid_, p_, W_, model_, wall_function_); });
   }
+
+  /// The rough walls' log-law stress of the last evaluation (terms/wall_function.hpp).
+  const WallFunctionState<D>& wall_function() const noexcept { return wall_function_; }
+  /// The wall distance of every particle at the last evaluation [m] (mixing length only).
+  const std::vector<Real>& wall_distance() const noexcept { return wall_distance_; }
 
   /// The implicit viscous solve of the last step (scenes with an implicit phase).
   const ViscousSolveStats& viscous_solve() const noexcept { return last_solve_; }
@@ -375,7 +407,10 @@ class Simulation {
   OpenBoundaries<D> open_;
   CellGrid<D> grid_;
   PorePressureColumns<D> pore_;
-  PairWorkspace pair_workspace_;  ///< the pair pass's neighbour records
+  PairWorkspace pair_workspace_;     ///< the pair pass's neighbour records
+  WallDistance<D> distance_;         ///< the mixing length's distance transform
+  std::vector<Real> wall_distance_;  ///< [m] per particle, from distance_
+  WallFunctionState<D> wall_function_;
   TimeStepControl control_;
   StepLimit limit_{0, DtLimit::cfl};
   Real t_ = 0, dt_ = 0;

@@ -7,7 +7,9 @@
 /// sediment (kernel sediment fraction below the phase's suspension_fraction, scenes with pore
 /// water) is a suspension with the Vand viscosity. With erosion_threshold = "shields", a surface
 /// particle of the bed (fraction below the threshold's surface_fraction) whose log-law bed shear
-/// is below the grains' critical stress stays at the cap. docs/theory.md sections 9 and 11.
+/// is below the grains' critical stress stays at the cap (with bed_shear = "wall_function" the
+/// stress is the wall function's, p.tau_b, terms/wall_function.hpp). docs/theory.md sections 9,
+/// 11 and 15.
 /// With the strain-rate viscous operator it also writes tau_i = 2 eta_i e_i of fluid particles
 /// from the same velocity gradient, so viscous_stress only has the walls left to do.
 #include <sph/model/model.hpp>
@@ -51,6 +53,7 @@ void phase_apparent_viscosity(const CellGrid<D>& grid, Particles<D>& p, const K&
   const bool shields = hbp && r.shields;  // set only with pore water (make_model)
   const bool fraction = suspension || shields;
   const Real rho_w = model.pore_phase >= 0 ? model.eos[model.pore_phase].rho0 : Real(1000);
+  const bool wall_function = model.bed_wall_function && p.has_bed_shear();
   // Dynamic chunks: only the non-Newtonian particles do work here, and a bed lies in one part
   // of the Morton order (each particle is computed alone: the result does not depend on it).
 #pragma omp parallel for schedule(dynamic, 256)
@@ -79,9 +82,12 @@ void phase_apparent_viscosity(const CellGrid<D>& grid, Particles<D>& p, const K&
       if (write_peff) p.p_eff[i] = p_eff;
       p.eta[i] = law.eta(gdot, p_eff);
       // A surface grain the water cannot move (Shields) stays at the cap: the bed's rigid limit.
+      // With the bed's wall function the stress is its (the one the bed receives), else the
+      // log law on the water's mean velocity around the grain.
       if (shields && phi < r.shields_threshold.surface_fraction &&
           !r.shields_threshold.mobile(
-              surface_bed_shear(grid, p, W, i, ph, r.shields_threshold, rho_w)))
+              wall_function ? p.tau_b[i]
+                            : surface_bed_shear(grid, p, W, i, ph, r.shields_threshold, rho_w)))
         p.eta[i] = law.eta_max();
     } else if (!suspended) {
       p.eta[i] = mu;

@@ -69,10 +69,12 @@ struct alignas(64) PairRecord {
 };
 static_assert(sizeof(PairRecord) == 64);
 
-/// What a scene with a non-Newtonian phase adds per neighbour: its apparent viscosity [Pa s]
-/// and whether its phase is integrated implicitly (0 or 1; 0 for a wall, which takes i's).
+/// What a scene with a non-Newtonian phase adds per neighbour: its apparent viscosity [Pa s],
+/// whether its phase is integrated implicitly (0 or 1; 0 for a wall, which takes i's), and its
+/// side of an interface whose pair viscosity the wall function replaces (+1 a bed grain, -1
+/// water, 0 otherwise; terms/wall_function.hpp): a pair of opposite sides has none.
 struct PairViscosityRecord {
-  Real eta, implicit;
+  Real eta, implicit, side;
 };
 
 /// The pair pass's per-particle records, kept between calls so that a step does not allocate,
@@ -119,7 +121,7 @@ template <bool ApparentViscosity = false, bool EvolvingH = false, bool General =
           class K>
 void continuity_and_momentum(const CellGrid<D>& grid, Particles<D>& p, const K& W,
                              const Model<D>& model, Real mu_carry = 0,
-                             PairWorkspace* workspace = nullptr) {
+                             PairWorkspace* workspace = nullptr, const Real* side = nullptr) {
   static_assert(D == 2, "the pair pass is 2D");
   const Index n = p.size();
   const Real eta2 = model.eta2();
@@ -176,6 +178,7 @@ void continuity_and_momentum(const CellGrid<D>& grid, Particles<D>& p, const K& 
   if (ApparentViscosity && ws.viscosity.size() < un) ws.viscosity.resize(un);
   PairRecord* const rec = ws.records.data();
   PairViscosityRecord* const vrec = ApparentViscosity ? ws.viscosity.data() : nullptr;
+  const bool rough = model.rough_walls();
   const int max_threads = omp_get_max_threads();
   if (ws.work.size() < static_cast<std::size_t>(max_threads))
     ws.work.resize(static_cast<std::size_t>(max_threads));
@@ -205,9 +208,11 @@ void continuity_and_momentum(const CellGrid<D>& grid, Particles<D>& p, const K& 
       r.rho = rho[j];
       r.p = pr[j];
       r.m = m[j];
-      r.phase = fluid_j ? static_cast<Real>(phase[j]) : Real(-1);
+      // A wall's tag: -1, or -2 for a rough wall, whose pair viscosity the wall function replaces.
+      r.phase = fluid_j ? static_cast<Real>(phase[j])
+                        : (rough && model.roughness(p.group[j]) > 0 ? Real(-2) : Real(-1));
       if constexpr (ApparentViscosity)
-        vrec[j] = {eta[j], implicit && fluid_j ? imp[phase[j]] : Real(0)};
+        vrec[j] = {eta[j], implicit && fluid_j ? imp[phase[j]] : Real(0), side ? side[j] : 0};
       my_work += row_work(j);
     }
     block_work[t] = my_work;
@@ -226,6 +231,7 @@ void continuity_and_momentum(const CellGrid<D>& grid, Particles<D>& p, const K& 
       const Real hyd = hydro / (eos_i.c0 * eos_i.c0);
       const Real mui = ApparentViscosity ? eta[i] : mu[phi];
       const Real imp_i = implicit ? imp[phi] : Real(0);
+      const Real side_i = ApparentViscosity && side ? side[i] : Real(0);
       const Real hi = EvolvingH ? hs[i] : h;
       const Real av = alpha * h;
       const int row = phi * nph;    // i's row of the phase table
@@ -305,10 +311,13 @@ void continuity_and_momentum(const CellGrid<D>& grid, Particles<D>& p, const K& 
                   const PairViscosityRecord& vj = vrec[j];
                   mu_pair = pair_viscosity(mui, fj * vj.eta + (1 - fj) * mui);
                   mu_pair = explicit_part(mu_pair, imp_i * (fj * vj.implicit + (1 - fj) * imp_i));
+                  mu_pair *= side_i * vj.side < 0 ? Real(0) : Real(1);
                 } else {
                   mu_pair = pair_viscosity(mui, fj * mu[phj] + (1 - fj) * mui);
                   if (implicit) mu_pair = explicit_part(mu_pair, imp[phi] * imp[phj]);
                 }
+                // A rough wall (tag -2) has no pair viscosity: the wall function's stress instead.
+                mu_pair *= tag > Real(-1.5) ? Real(1) : Real(0);
                 const Real vis = morris * morris_pair_factor(mrr, mu_pair, F, reg);
                 const Real ujx = rj.u[0], ujy = rj.u[1];
                 // One add per lane sum and pair: the loop's only carried dependences.
