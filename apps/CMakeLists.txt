@@ -20,7 +20,7 @@ endforeach()
 # validate: the validation cases (docs/validation.md).
 add_executable(validate validate.cpp validate/common.cpp validate/mobile_bed.cpp
   validate/granular_collapse.cpp validate/zech_dambreak.cpp validate/flume_case2.cpp
-  validate/pipeline_scour.cpp validate/pipeline_scour_data.cpp)
+  validate/pipeline_scour.cpp validate/pipeline_scour_data.cpp validate/rough_channel.cpp)
 target_link_libraries(validate PRIVATE sph_apps sph::sph CLI11::CLI11 fmt::fmt)
 target_compile_options(validate PRIVATE -Wall -Wextra)
 

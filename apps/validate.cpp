@@ -22,9 +22,10 @@ Case granular_collapse_case();
 Case zech_dambreak_case();
 Case flume_case2_case();
 Case pipeline_scour_case();
+Case rough_channel_case();
 std::vector<Case> all_cases() {
-  return {granular_collapse_case(), zech_dambreak_case(), flume_case2_case(),
-          pipeline_scour_case()};
+  return {granular_collapse_case(), zech_dambreak_case(), flume_case2_case(), pipeline_scour_case(),
+          rough_channel_case()};
 }
 }  // namespace validate
 

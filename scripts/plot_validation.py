@@ -11,6 +11,8 @@ Reads the CSV files and summary.json that validate wrote into DIR and writes sma
                      with several resolutions, convergence.png (trap mass against dp)
   pipeline_scour:    scour_depth.png (S/D against t with Mao's points), bed_profiles.png
                      (scripts/plot_pipeline_scour.py)
+  rough_channel:     profiles.png (the mean velocity profile of each run against the log law),
+                     history.png (depth-mean velocity against t, Keulegan's dashed)
 """
 import argparse
 import csv
@@ -179,15 +181,63 @@ def pipeline(d, quiet):
     plot_pipeline_scour.plot([d], d, quiet)
 
 
+def rough_channel(d, quiet):
+    summary = json.load(open(os.path.join(d, "summary.json")))
+    runs = summary["results"]
+    H, uk = summary["depth_m"], summary["keulegan_velocity_m_per_s"]
+    prof = read_csv(os.path.join(d, "profiles.csv"))
+    hist = read_csv(os.path.join(d, "history.csv"))
+    styles = {"mixing_length": "-", "sps": "--", "none": ":"}
+    colours = {}
+    for r in runs:
+        colours.setdefault(r["depth_over_dx"], f"C{len(colours)}")
+
+    def label(r):
+        bed = ", sand bed" if r.get("bed") == "sand" else ""
+        return f"H/dx = {r['depth_over_dx']:g}, {r['turbulence']}{bed}"
+
+    fig, ax = plt.subplots(figsize=(5.5, 4))
+    for k, r in enumerate(runs):
+        z = [z for run, z in zip(prof["run"], prof["z_m"]) if run == k]
+        u = [u for run, u in zip(prof["run"], prof["u_m_per_s"]) if run == k]
+        ax.plot(u, [v / H for v in z], styles.get(r["turbulence"], "-"),
+                marker="s" if r.get("bed") == "sand" else "o", ms=3,
+                color=colours[r["depth_over_dx"]], label=label(r))
+    ks, us = summary["roughness_m"], summary["friction_velocity_m_per_s"]
+    zz = [H * (0.02 + 0.98 * i / 100) for i in range(101)]
+    ax.plot([us / 0.41 * math.log(30 * z / ks) for z in zz], [z / H for z in zz], "k-", lw=2,
+            alpha=0.35, label="log law u*/0.41 ln(30 z / k_s)")
+    ax.axhspan(0.1, 0.6, color="0.9", zorder=0)
+    ax.set_xlabel("mean velocity u [m/s]")
+    ax.set_ylabel("height above the bed z / H [-]")
+    ax.set_title(f"rough channel, H/k_s = {H / ks:.0f}: profiles (band 0.1-0.6 H)", fontsize=9)
+    ax.legend(fontsize=6)
+    save(fig, os.path.join(d, "profiles.png"), quiet)
+
+    fig, ax = plt.subplots(figsize=(5.5, 3.5))
+    for k, r in enumerate(runs):
+        t = [t for run, t in zip(hist["run"], hist["t_s"]) if run == k]
+        u = [u for run, u in zip(hist["run"], hist["U_m_per_s"]) if run == k]
+        ax.plot(t, u, styles.get(r["turbulence"], "-"), color=colours[r["depth_over_dx"]],
+                label=label(r))
+    ax.axhline(uk, color="k", ls="--", lw=1, label=f"Keulegan {uk:.3f} m/s")
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("depth-mean velocity U [m/s]")
+    ax.set_title("rough channel: spin-up from rest", fontsize=9)
+    ax.legend(fontsize=6)
+    save(fig, os.path.join(d, "history.png"), quiet)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("case",
-                    choices=["granular_collapse", "zech_dambreak", "flume_case2", "pipeline_scour"])
+                    choices=["granular_collapse", "zech_dambreak", "flume_case2", "pipeline_scour",
+                             "rough_channel"])
     ap.add_argument("dir")
     ap.add_argument("-q", "--quiet", action="store_true")
     args = ap.parse_args()
     {"granular_collapse": granular, "zech_dambreak": zech, "flume_case2": flume,
-     "pipeline_scour": pipeline}[args.case](args.dir, args.quiet)
+     "pipeline_scour": pipeline, "rough_channel": rough_channel}[args.case](args.dir, args.quiet)
 
 
 if __name__ == "__main__":

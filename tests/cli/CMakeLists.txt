@@ -8,7 +8,7 @@ set_tests_properties("cli: bad input gives one-line errors and writes nothing"
   ENVIRONMENT OMP_NUM_THREADS=1)
 
 # validate: errors, and a short run of each case (each a few seconds on one thread).
-foreach(mode errors granular_collapse zech_dambreak flume_case2 pipeline_scour)
+foreach(mode errors granular_collapse zech_dambreak flume_case2 pipeline_scour rough_channel)
   set(name "cli: validate ${mode}")
   if(mode STREQUAL errors)
     set(name "cli: validate: unknown case, bad --set, usage and folder errors")

@@ -2,7 +2,7 @@
 # validate: usage and scene errors, and short runs of each case that must write the documented
 # files with consistent content.
 #   test_validate.sh VALIDATE SOURCE_DIR WORK_DIR MODE
-# MODE: errors | granular_collapse | zech_dambreak | flume_case2 | pipeline_scour
+# MODE: errors | granular_collapse | zech_dambreak | flume_case2 | pipeline_scour | rough_channel
 set -u
 validate=$1; src=$2; work=$3; mode=$4
 rm -rf "$work"; mkdir -p "$work"
@@ -181,6 +181,34 @@ finite(sd, "S/D"); assert sd >= 0
 finite(s["wall_s_per_simulated_s"], "cost"); assert s["particles"] > 1000
 assert s["config"]["discretisation"]["dx"] == 0.02
 assert s["config"]["walls"][3]["shape"] == "circle"
+'
+  ;;
+rough_channel)
+  # H / dx = 4, 2 s of each closure and of the sand bed: the documented files and fields.
+  out=$work/out
+  expect 0 "$validate" rough_channel --output "$out" --dx 0.025 --end-time 2 -q --threads 1 || exit 1
+  grep -q "vs Keulegan" "$work/last.out" || { echo "FAIL: no table on stdout"; cat "$work/last.out"; fail=1; }
+  check_py "$out" '
+assert abs(s["keulegan_velocity_m_per_s"] - 0.0990454 * 16.0190775) < 1e-4, s
+assert abs(s["bed_shear_momentum_balance_Pa"] - 9.81) < 1e-9, s
+r = s["results"]
+assert [x["turbulence"] for x in r] == ["mixing_length", "sps", "none", "mixing_length"], r
+assert [x["bed"] for x in r] == ["rough_wall"] * 3 + ["sand"], r
+for x in r:
+    assert x["depth_over_dx"] == 4 and x["averaged_samples"] == 2, x
+    for k in ["depth_mean_velocity_m_per_s", "keulegan_velocity_m_per_s", "bed_shear_Pa",
+              "profile_max_error_0.1H_0.6H", "wall_time_s"]:
+        finite(x[k], k)
+    # From rest under g S = 0.0981 m/s^2: after 2 s below g S t, and moving.
+    assert 0.05 < x["depth_mean_velocity_m_per_s"] < 0.0981 * 2, x
+    assert x["bed_shear_Pa"] > 0 and not x["ran_away"], x
+    assert x["config"]["numerics"]["turbulence"] == x["turbulence"], x
+h, p = rows(os.path.join(d, "profiles.csv"))
+assert h == ["run", "dx_m", "z_m", "u_m_per_s", "log_law_m_per_s"], h
+assert len(p) == 16, len(p)
+h, t = rows(os.path.join(d, "history.csv"))
+assert h == ["run", "dx_m", "t_s", "U_m_per_s"], h
+assert len(t) == 20, len(t)
 '
   ;;
 esac
