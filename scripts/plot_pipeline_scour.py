@@ -4,8 +4,8 @@
     plot_pipeline_scour.py DIR [DIR ...] [--png-dir OUT] [-q]
 
 Reads DIR/scour_history.csv, DIR/bed_profiles.csv and DIR/summary.json (one DIR per resolution;
-plot_validation.py calls this with one) and Mao's digitised data from ../shared/reference/ beside
-the repository, and writes two small PNGs into OUT (default: the first DIR):
+plot_validation.py calls this with one) and Mao's digitised data from the repository's
+data/reference/, and writes two small PNGs into OUT (default: the first DIR):
   scour_depth.png  S/D against t, each run and Mao's points
   bed_profiles.png the bed around the pipe at 11, 18 and 25 s (or the run's end), each run and
                    Mao's profile
@@ -23,8 +23,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from plot_validation import read_csv, save  # noqa: E402
 
-REFERENCE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "shared",
-                         "reference")
+REFERENCE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data", "reference")
 
 
 def read_points(path, columns):

@@ -186,7 +186,7 @@ void run(const Options& opt, const std::vector<Scene>& runs) {
   const Scene& s = runs.at(0);
   const auto& cfg = s.cfg;
   const PipeSpec spec = pipe_spec(cfg);
-  const MaoData mao = read_mao_data(sph::apps::resource_path("../shared/reference"));
+  const MaoData mao = read_mao_data(sph::apps::resource_path("data/reference"));
   if (mao.t.empty())
     fmt::print(stderr, "validate: warning: Mao's data {}: no comparison\n", mao.source);
   const PipeRun r = run_pipe(s, opt, spec);
@@ -198,7 +198,7 @@ void run(const Options& opt, const std::vector<Scene>& runs) {
   summary.set("reference",
               "Mao (1986), PhD thesis, Tech. Univ. Denmark (ISVA Series Paper 39): S/D(t) and bed "
               "profiles at 11, 18, 25 s, digitised by the SedFoam developers "
-              "(../shared/reference/README.md)");
+              "(data/reference/README.md)");
   summary.set("reference_data", mao.source);
   summary.set("dx_m", cfg.discretisation.dx).set("pipe_diameter_m", spec.diameter);
   summary.set("pipe_center_x_m", spec.x_pipe).set("pipe_center_y_m", spec.y_pipe);

@@ -35,7 +35,7 @@ PipeSpec pipe_spec(const sph::SceneConfig& cfg);
 /// plus 2h, the most the scene reader allows; `cfg` is the scene as written.
 std::vector<std::string> fit_walls_to_buffers(const sph::SceneConfig& cfg, Real dx, Real h_over_dx);
 
-/// Mao's (1986) data as digitised by the SedFoam developers (../shared/reference/, its README):
+/// Mao's (1986) data as digitised by the SedFoam developers (data/reference/, its README):
 /// S/D against t, and bed profiles (t, x, y) at 11, 18 and 25 s. Empty if the files are missing.
 struct MaoData {
   std::vector<Real> t, s_over_d;                      ///< [s], [-]
